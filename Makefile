@@ -1,0 +1,89 @@
+# Ultraversal — everything runs through here.
+#   make play    run the main scene (headless machine: Xvfb + scripted tour + screenshots in out/)
+#   make test    install what is missing, then format check, lint and every test suite
+#   make bench   benchmarks (BENCH <name> <value> <unit> lines)
+#   make shots   re-take the README and tutorial pictures
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+
+PYTHON ?= python3
+VENV := .venv
+GODOT_SH := tools/godot.sh
+GD_TOOLS := $(VENV)/bin/gd-tools
+GDLINT := $(VENV)/bin/gdlint
+GDFORMAT := $(VENV)/bin/gdformat
+# Our own GDScript (the deployed test addons are not ours and are not checked).
+GD_DIRS := addons/ultraversal scenes states drivers tests tutorials tools
+GD_FILES = $(shell find $(GD_DIRS) -name '*.gd' 2>/dev/null | sort)
+export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
+
+.PHONY: help setup godot test format format-check lint unit play bench shots replay-check clean
+
+help:
+	@sed -n '2,5p' Makefile | sed 's/^# *//'
+
+## Set-up -------------------------------------------------------------------
+$(VENV)/.installed: requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install --quiet --disable-pip-version-check -r requirements.txt
+	touch $@
+
+godot:
+	@$(GODOT_SH) --bootstrap >/dev/null
+
+addons/gd-tools-test/gd_tools_test.gd: $(VENV)/.installed
+	@$(MAKE) --no-print-directory godot
+	$(GD_TOOLS) --quiet init --non-interactive >/dev/null
+	@git checkout -- .gitignore gdlintrc gdformatrc 2>/dev/null || true
+	@touch $@
+
+.godot/.ultraversal-imported: addons/gd-tools-test/gd_tools_test.gd project.godot
+	$(GODOT_SH) --headless --import >out-import.log 2>&1 || (cat out-import.log; rm -f out-import.log; exit 1)
+	@rm -f out-import.log
+	@mkdir -p .godot && touch $@
+
+setup: $(VENV)/.installed godot addons/gd-tools-test/gd_tools_test.gd .godot/.ultraversal-imported
+
+## Checks -------------------------------------------------------------------
+format:
+	$(GDFORMAT) $(GD_FILES)
+
+format-check: $(VENV)/.installed
+	$(GDFORMAT) --check $(GD_FILES)
+
+lint: $(VENV)/.installed
+	$(GDLINT) $(GD_FILES)
+
+unit: setup
+	@mkdir -p out
+	$(VENV)/bin/python tools/run_tests.py --parallel 2 --junit-xml out/junit.xml
+
+test: setup
+	@mkdir -p out; status=0; \
+	echo "== gdformat --check"; if $(GDFORMAT) --check $(GD_FILES); then fmt=1; else fmt=0; status=1; fi; \
+	echo "== gdlint"; if $(GDLINT) $(GD_FILES); then lnt=1; else lnt=0; status=1; fi; \
+	echo "== test suites (headless, fixed 60 Hz)"; rm -f out/junit.xml; \
+	$(VENV)/bin/python tools/run_tests.py --parallel 2 --junit-xml out/junit.xml || status=1; \
+	$(PYTHON) tools/summary.py out/junit.xml $$fmt $$lnt || status=1; \
+	exit $$status
+
+## Running ------------------------------------------------------------------
+play: setup
+	@if [ -n "$$DISPLAY" ] || [ "$$(uname)" = Darwin ]; then \
+		$(GODOT_SH) --path . ; \
+	else \
+		echo "no display: running the main scene under Xvfb with its scripted tour (screenshots in out/)"; \
+		$(GODOT_SH) --gfx --fixed --path . --rendering-driver opengl3 --script res://tools/tour.gd -- --out=out; \
+	fi
+
+bench: setup
+	@mkdir -p out
+	@found=0; for b in $$(find tests/bench -name 'bench_*.gd' 2>/dev/null | sort); do found=1; \
+		$(GODOT_SH) --fixed --headless --path . --script "res://$$b" 2>&1 | grep -E '^(BENCH|#)' ; \
+	done; [ $$found = 1 ] || echo "no benchmarks yet"
+
+shots: setup
+	$(GODOT_SH) --gfx --fixed --path . --rendering-driver opengl3 --script res://tools/shots.gd
+
+clean:
+	rm -rf .godot .gd-tools out addons/gd-tools-test addons/gd-tools-coverage addons/gd-tools-editor

@@ -1,0 +1,102 @@
+@tool
+class_name UltraInputActions
+extends RefCounted
+## The input actions Ultraversal's states, abilities and tools use, with their default bindings.
+##
+## [code]project.godot[/code] holds the same map; scenes that may run in a project without it
+## (the tutorials, a game that installed only the addon) call [method ensure_registered] first,
+## which adds any missing action and leaves the user's own bindings alone.
+## [codeblock]
+## func _ready() -> void:
+##     UltraInputActions.ensure_registered()
+## [/codeblock]
+
+#region Action names
+const MOVE_FORWARD := &"move_forward"
+const MOVE_BACK := &"move_back"
+const MOVE_LEFT := &"move_left"
+const MOVE_RIGHT := &"move_right"
+const LOOK_LEFT := &"look_left"
+const LOOK_RIGHT := &"look_right"
+const LOOK_UP := &"look_up"
+const LOOK_DOWN := &"look_down"
+const JUMP := &"jump"
+const CROUCH := &"crouch"
+const RUN := &"run"
+const SLIDE := &"slide"
+const ROLL := &"roll"
+const TOGGLE_VIEW := &"toggle_view"
+const DEBUG_REPLAY := &"debug_replay"
+const DEBUG_REPLAY_SAVE := &"debug_replay_save"
+const DEBUG_OVERLAY := &"debug_overlay"
+const DEBUG_DRAW := &"debug_draw"
+#endregion
+
+## Dead zone given to every action this class registers.
+const DEADZONE := 0.2
+
+## Keyboard, mouse-button and gamepad bindings for every action.
+## [br]Each entry: action → array of [code]["key", Key][/code], [code]["button", JoyButton][/code]
+## or [code]["axis", JoyAxis, direction][/code].
+const BINDINGS := {
+	MOVE_FORWARD: [["key", KEY_W], ["key", KEY_UP], ["axis", JOY_AXIS_LEFT_Y, -1.0]],
+	MOVE_BACK: [["key", KEY_S], ["key", KEY_DOWN], ["axis", JOY_AXIS_LEFT_Y, 1.0]],
+	MOVE_LEFT: [["key", KEY_A], ["key", KEY_LEFT], ["axis", JOY_AXIS_LEFT_X, -1.0]],
+	MOVE_RIGHT: [["key", KEY_D], ["key", KEY_RIGHT], ["axis", JOY_AXIS_LEFT_X, 1.0]],
+	LOOK_LEFT: [["axis", JOY_AXIS_RIGHT_X, -1.0]],
+	LOOK_RIGHT: [["axis", JOY_AXIS_RIGHT_X, 1.0]],
+	LOOK_UP: [["axis", JOY_AXIS_RIGHT_Y, -1.0]],
+	LOOK_DOWN: [["axis", JOY_AXIS_RIGHT_Y, 1.0]],
+	JUMP: [["key", KEY_SPACE], ["button", JOY_BUTTON_A]],
+	CROUCH: [["key", KEY_CTRL], ["key", KEY_C], ["button", JOY_BUTTON_B]],
+	RUN: [["key", KEY_SHIFT], ["button", JOY_BUTTON_LEFT_STICK]],
+	SLIDE: [["key", KEY_X], ["button", JOY_BUTTON_X]],
+	ROLL: [["key", KEY_Q], ["button", JOY_BUTTON_Y]],
+	TOGGLE_VIEW: [["key", KEY_V], ["button", JOY_BUTTON_BACK]],
+	DEBUG_REPLAY: [["key", KEY_F5]],
+	DEBUG_REPLAY_SAVE: [["key", KEY_F6]],
+	DEBUG_OVERLAY: [["key", KEY_F3]],
+	DEBUG_DRAW: [["key", KEY_F4]],
+}
+
+
+## Adds every action of [constant BINDINGS] that the [InputMap] lacks; returns how many it added.
+## [br]Existing actions keep their bindings, so a user's remapping wins.
+static func ensure_registered() -> int:
+	var added := 0
+	for action: StringName in BINDINGS:
+		if InputMap.has_action(action):
+			continue
+		InputMap.add_action(action, DEADZONE)
+		for event: InputEvent in events_for(action):
+			InputMap.action_add_event(action, event)
+		added += 1
+	return added
+
+
+## Builds the default [InputEvent]s bound to [param action] (empty for an unknown action).
+static func events_for(action: StringName) -> Array[InputEvent]:
+	var events: Array[InputEvent] = []
+	for binding: Array in BINDINGS.get(action, []):
+		match binding[0]:
+			"key":
+				var key := InputEventKey.new()
+				key.physical_keycode = binding[1]
+				events.append(key)
+			"button":
+				var button := InputEventJoypadButton.new()
+				button.button_index = binding[1]
+				events.append(button)
+			"axis":
+				var motion := InputEventJoypadMotion.new()
+				motion.axis = binding[1]
+				motion.axis_value = binding[2]
+				events.append(motion)
+	for event in events:
+		event.device = -1
+	return events
+
+
+## The project-setting value ([code]input/<action>[/code]) for [param action] with its defaults.
+static func project_setting_for(action: StringName) -> Dictionary:
+	return {"deadzone": DEADZONE, "events": events_for(action)}

@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""Runs `gd-tools test`, accepting suites that extend our own test base class.
+
+gd-tools 0.9.0 discovers a suite only when its file says `extends GdToolsTest`
+word for word. Ultraversal's suites extend `UltraTest` (tests/framework/), which
+extends GdToolsTest; the GDScript runner runs them as they are, only the
+discovery's pattern is too narrow. This wrapper widens it to every class whose
+`extends` chain, read from the project's test scripts, reaches GdToolsTest,
+then hands over to the unchanged `gd-tools` command line.
+
+Usage: run_tests.py [gd-tools test options...]
+"""
+import re
+import sys
+from pathlib import Path
+
+from gd_tools.cli import cli
+from gd_tools.native_test import discovery
+
+_CLASS = re.compile(r"^\s*class_name\s+(\w+)", re.MULTILINE)
+_EXTENDS = re.compile(r"^\s*extends\s+(\w+)", re.MULTILINE)
+
+
+def test_base_classes(root: Path) -> list[str]:
+    """Class names under tests/ whose extends chain reaches GdToolsTest."""
+    parents: dict[str, str] = {}
+    for path in (root / "tests").rglob("*.gd"):
+        source = path.read_text(encoding="utf-8")
+        name, base = _CLASS.search(source), _EXTENDS.search(source)
+        if name and base:
+            parents[name.group(1)] = base.group(1)
+    found = []
+    for name in parents:
+        seen, current = set(), name
+        while current in parents and current not in seen:
+            seen.add(current)
+            current = parents[current]
+        if current == "GdToolsTest":
+            found.append(name)
+    return sorted(found)
+
+
+def main() -> int:
+    root = Path(__file__).resolve().parent.parent
+    names = "|".join(["GdToolsTest", *map(re.escape, test_base_classes(root))])
+    discovery._EXTENDS_RE = re.compile(rf"^\s*extends\s+(?:{names})(?:\s|$)", re.MULTILINE)
+    return cli(["--project", str(root), "test", *sys.argv[1:]], standalone_mode=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
