@@ -82,8 +82,15 @@ bench: setup
 		$(GODOT_SH) --fixed --headless --path . --script "res://$$b" 2>&1 | grep -E '^(BENCH|#)' ; \
 	done; [ $$found = 1 ] || echo "no benchmarks yet"
 
+# Every tutorial's scene (tutorials/NN_topic/*.tscn, top level) runs its tour and saves the
+# pictures its steps name; the README shows tutorial 01's.
+TOUR_SCENES = $(shell ls tutorials/*/*.tscn 2>/dev/null | sort)
 shots: setup
-	$(GODOT_SH) --gfx --fixed --path . --rendering-driver opengl3 --script res://tools/shots.gd
+	@mkdir -p out; for scene in $(TOUR_SCENES); do \
+		$(GODOT_SH) --gfx --fixed --path . --rendering-driver opengl3 --script res://tools/tour.gd \
+			-- --scene=res://$$scene --out=out --pictures >out/shots.log 2>&1; status=$$?; \
+		grep -E '^tour|ERROR' out/shots.log; [ $$status = 0 ] || exit $$status; \
+	done
 
 clean:
 	rm -rf .godot .gd-tools out addons/gd-tools-test addons/gd-tools-coverage addons/gd-tools-editor

@@ -145,4 +145,5 @@ if [ "$bootstrap_only" -eq 1 ]; then
 fi
 extra=()
 [ "$fixed" -eq 1 ] && extra+=(--fixed-fps 60)
+[ "$gfx" -eq 1 ] && extra+=(--audio-driver Dummy)
 exec "${godot_cmd[@]}" "${extra[@]}" "$@"

@@ -10,6 +10,7 @@ then hands over to the unchanged `gd-tools` command line.
 
 Usage: run_tests.py [gd-tools test options...]
 """
+import os
 import re
 import sys
 from pathlib import Path
@@ -42,6 +43,7 @@ def test_base_classes(root: Path) -> list[str]:
 
 def main() -> int:
     root = Path(__file__).resolve().parent.parent
+    os.environ.setdefault("GODOT_BIN", str(root / "tools" / "godot_fixed.sh"))
     names = "|".join(["GdToolsTest", *map(re.escape, test_base_classes(root))])
     discovery._EXTENDS_RE = re.compile(rf"^\s*extends\s+(?:{names})(?:\s|$)", re.MULTILINE)
     return cli(["--project", str(root), "test", *sys.argv[1:]], standalone_mode=True)

@@ -125,7 +125,8 @@ static func rotation_between(a: Quaternion, b: Quaternion) -> float:
 
 
 #region Scripted input
-## Presses [param action] until [method release] (full strength unless [param strength] says less).
+## Presses [param action] until [method release] (full strength unless [param strength] says
+## less). The next physics frame sees it as just pressed.
 func hold(action: StringName, strength: float = 1.0) -> void:
 	Input.action_press(action, strength)
 	if not _held_actions.has(action):
@@ -144,8 +145,8 @@ func release_all() -> void:
 		release(action)
 
 
-## Holds [param actions] (one name or an array) for [param frames] physics frames, then
-## releases them.
+## Holds [param actions] (one name or an array) for the next [param frames] physics frames (the
+## first sees them as just pressed) and releases them after the last one ran.
 func hold_for(actions: Variant, frames: int) -> void:
 	var names := _action_list(actions)
 	for action in names:
@@ -155,7 +156,7 @@ func hold_for(actions: Variant, frames: int) -> void:
 		release(action)
 
 
-## Presses [param action] for one physics frame, then releases it.
+## Presses [param action] for exactly one physics frame (seen as just pressed in it).
 func tap(action: StringName) -> void:
 	await hold_for(action, 1)
 
