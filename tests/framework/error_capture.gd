@@ -4,8 +4,10 @@ extends Logger
 ##
 ## Used by tests to assert that invalid calls were reported, and that a run logged no error.
 
-## Every captured error: [code]{"message", "file", "line", "type"}[/code].
+## Every captured error: [code]{"message", "file", "line", "function"}[/code].
 var errors: Array[Dictionary] = []
+## Every line printed meanwhile (print, print_rich, printerr).
+var printed: Array[String] = []
 
 var _mutex := Mutex.new()
 
@@ -28,6 +30,12 @@ func _log_error(
 	_mutex.unlock()
 
 
+func _log_message(message: String, _error: bool) -> void:
+	_mutex.lock()
+	printed.append(message)
+	_mutex.unlock()
+
+
 ## The captured messages, one per error.
 func messages() -> PackedStringArray:
 	var result := PackedStringArray()
@@ -42,4 +50,5 @@ func messages() -> PackedStringArray:
 func clear() -> void:
 	_mutex.lock()
 	errors.clear()
+	printed.clear()
 	_mutex.unlock()

@@ -217,6 +217,11 @@ func logged_errors() -> PackedStringArray:
 	return PackedStringArray() if _errors == null else _errors.messages()
 
 
+## The lines printed since this test started.
+func printed_lines() -> Array[String]:
+	return [] as Array[String] if _errors == null else _errors.printed.duplicate()
+
+
 ## Asserts that no engine error was logged since this test started.
 func assert_no_engine_errors(message: String = "") -> void:
 	var errors := logged_errors()

@@ -489,5 +489,30 @@ func test_two_initial_states_report_and_the_first_starts() -> void:
 #endregion
 
 
+func test_switch_logging_prints_each_switch_with_the_frame() -> void:
+	_build()
+	StateMachine.set_switch_logging(entity, true)
+	a.switch_state(b)
+	StateMachine.set_switch_logging(entity, false)
+	a.switch_state(c)
+	var lines := "\n".join(printed_lines())
+	assert_string_contains(
+		lines, "[ultraversal][%d] Entity: A -> B (by A)" % Engine.get_physics_frames()
+	)
+	assert_false(lines.contains("B -> C"), "not logged once turned off")
+
+
+func test_logging_from_entity_metadata_lists_each_components_helpers() -> void:
+	_build(
+		func() -> void:
+			entity.set_meta(UltraEntity.LOG_META, true)
+			_helper(b, "H1")
+	)
+	assert_true(StateMachine.is_switch_logging(entity))
+	var lines := "\n".join(printed_lines())
+	assert_string_contains(lines, "B loaded helpers [H1]")
+	assert_string_contains(lines, "-> A (by -)")
+
+
 func assert_string_contains(text: String, fragment: String, message: String = "") -> void:
 	assert_true(text.contains(fragment), _join(message, "'%s' contains '%s'" % [text, fragment]))
