@@ -80,7 +80,7 @@ func assert_vector3_near(
 ) -> void:
 	var distance := actual.distance_to(expected)
 	var ok := distance <= tolerance
-	var detail := "%s ≈ %s (distance %.6g > %.6g)" % [actual, expected, distance, tolerance]
+	var detail := "%s ≈ %s (distance %s > %s)" % [actual, expected, distance, tolerance]
 	assert_true(ok, _join(message, detail))
 
 
@@ -90,7 +90,7 @@ func assert_quaternion_near(
 	actual: Quaternion, expected: Quaternion, tolerance_radians: float, message: String = ""
 ) -> void:
 	var angle := rotation_between(actual, expected)
-	var detail := "%s ≈ %s (%.6g rad apart > %.6g)" % [actual, expected, angle, tolerance_radians]
+	var detail := "%s ≈ %s (%s rad apart > %s)" % [actual, expected, angle, tolerance_radians]
 	assert_true(angle <= tolerance_radians, _join(message, detail))
 
 
