@@ -104,3 +104,19 @@ func test_editing_a_nested_curve_notifies_the_animation() -> void:
 	watch_signals(animation)
 	animation.swing_foot_y_offset_curve.set_point_value(1, 0.2)
 	assert_signal_emitted(animation, "changed")
+
+
+func test_walk_and_run_presets_give_a_plausible_mid_step() -> void:
+	var walk := load("res://drivers/gait/walk_animation.tres") as UltraGaitAnimation
+	var run := load("res://drivers/gait/run_animation.tres") as UltraGaitAnimation
+	assert_not_null(walk)
+	assert_not_null(run)
+	var gait := UltraGaitState.new()
+	gait.current_step_length = 0.7
+	gait.advance(0.5)
+	var walking := walk.sample_pose(gait)
+	var running := run.sample_pose(gait)
+	assert_between(walking.right_foot.y, 0.05, 0.2, "walk lifts the swinging foot")
+	assert_gt(running.right_foot.y, walking.right_foot.y, "run lifts it higher")
+	assert_lt(absf(walking.left_foot.z), 0.36, "feet stay within half a step")
+	assert_lt(running.core_tilt, walking.core_tilt, "run leans further forward")
