@@ -17,7 +17,7 @@ GD_DIRS := addons/ultraversal scenes states drivers tests tutorials tools
 GD_FILES = $(shell find $(GD_DIRS) -name '*.gd' 2>/dev/null | sort)
 export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
 
-.PHONY: help setup godot test format format-check lint unit play bench shots replay-check clean
+.PHONY: help setup godot test format format-check lint unit play bench shots clean
 
 help:
 	@sed -n '2,5p' Makefile | sed 's/^# *//'

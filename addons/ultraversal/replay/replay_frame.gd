@@ -1,0 +1,216 @@
+class_name UltraReplayFrame
+extends RefCounted
+## One recorded physics frame: the model's pose (enough to play it back) and optional debug data.
+##
+## The three parts of a frame (SPEC §5): [i]model data[/i] (body position, every bone's local
+## pose, camera transform and FOV), [i]player data[/i] and [i]game data[/i] (debug: state, input,
+## casts, errors, …). Debug data is plain data only — numbers, strings, booleans, arrays and
+## dictionaries of them (use [method plain] for vectors) — so a file never holds objects.
+## [br][br]On disk ([method encode]) a bone rotation is quantized to 16 bits per quaternion
+## component: a decoded rotation is within [constant ROTATION_TOLERANCE_DEGREES] of the recorded
+## one; positions are kept as 32-bit floats, exactly as Godot stores them.
+
+## Part flags of the encoded frame.
+const HAS_MODEL := 1
+const HAS_DEBUG := 2
+## Largest bone count a frame may declare.
+const MAX_BONES := 1024
+## Largest debug block a frame may declare, in bytes.
+const MAX_DEBUG_BYTES := 1 << 20
+## How far a decoded bone rotation may be from the recorded one, in degrees.
+const ROTATION_TOLERANCE_DEGREES := 0.01
+## Bytes per encoded bone: 4 × int16 rotation + 3 × float32 position.
+const BONE_BYTES := 20
+const _MODEL_FIXED_BYTES := 4 * 3 + 4 * 12 + 4 + 2
+const _Q := 32767.0
+
+## Whether the frame carries model data.
+var has_model := false
+## The body's global position.
+var position := Vector3.ZERO
+## Every bone's local pose, by bone index (scale is not recorded: bones are unscaled).
+var bone_poses: Array[Transform3D] = []
+## The camera's global transform.
+var camera_transform := Transform3D.IDENTITY
+## The camera's vertical field of view, in degrees.
+var camera_fov := 75.0
+## Player debug data (state, input, look, velocity, casts, …): plain data only.
+var player: Dictionary = {}
+## Game debug data (frame rate, physics frame, tick, actions, errors): plain data only.
+var game: Dictionary = {}
+
+
+## The frame as bytes (the file format's frame record).
+func encode() -> PackedByteArray:
+	var debug := PackedByteArray()
+	if not player.is_empty() or not game.is_empty():
+		debug = JSON.stringify({"player": player, "game": game}).to_utf8_buffer()
+	var size := 1
+	if has_model:
+		size += _MODEL_FIXED_BYTES + bone_poses.size() * BONE_BYTES
+	if not debug.is_empty():
+		size += 4 + debug.size()
+	var bytes := PackedByteArray()
+	bytes.resize(size)
+	var flags := (HAS_MODEL if has_model else 0) | (HAS_DEBUG if not debug.is_empty() else 0)
+	bytes.encode_u8(0, flags)
+	var at := 1
+	if has_model:
+		at = _encode_vector(bytes, at, position)
+		at = _encode_basis(bytes, at, camera_transform.basis)
+		at = _encode_vector(bytes, at, camera_transform.origin)
+		bytes.encode_float(at, camera_fov)
+		bytes.encode_u16(at + 4, bone_poses.size())
+		at += 6
+		for pose in bone_poses:
+			var q := pose.basis.get_rotation_quaternion()
+			bytes.encode_s16(at, roundi(q.x * _Q))
+			bytes.encode_s16(at + 2, roundi(q.y * _Q))
+			bytes.encode_s16(at + 4, roundi(q.z * _Q))
+			bytes.encode_s16(at + 6, roundi(q.w * _Q))
+			at = _encode_vector(bytes, at + 8, pose.origin)
+	if not debug.is_empty():
+		bytes.encode_u32(at, debug.size())
+		for i in debug.size():
+			bytes[at + 4 + i] = debug[i]
+	return bytes
+
+
+## Decodes a frame record; returns [code]null[/code] and sets [param error][0] to why when the
+## bytes are not a valid frame. Never reads out of bounds, never decodes objects.
+static func decode(bytes: PackedByteArray, error: Array[String] = []) -> UltraReplayFrame:
+	if bytes.is_empty():
+		return _fail(error, "empty frame record")
+	var flags := bytes.decode_u8(0)
+	if flags & ~(HAS_MODEL | HAS_DEBUG) != 0:
+		return _fail(error, "unknown frame flags %d" % flags)
+	var frame := UltraReplayFrame.new()
+	var at := 1
+	if flags & HAS_MODEL:
+		if bytes.size() < at + _MODEL_FIXED_BYTES:
+			return _fail(error, "frame truncated in its model data")
+		frame.has_model = true
+		frame.position = _decode_vector(bytes, at)
+		var basis := _decode_basis(bytes, at + 12)
+		frame.camera_transform = Transform3D(basis, _decode_vector(bytes, at + 48))
+		frame.camera_fov = bytes.decode_float(at + 60)
+		var count := bytes.decode_u16(at + 64)
+		at += _MODEL_FIXED_BYTES
+		if count > MAX_BONES:
+			return _fail(error, "frame declares %d bones (at most %d)" % [count, MAX_BONES])
+		if bytes.size() < at + count * BONE_BYTES:
+			return _fail(error, "frame truncated in its bones")
+		frame.bone_poses.resize(count)
+		for i in count:
+			var q := Quaternion(
+				bytes.decode_s16(at) / _Q,
+				bytes.decode_s16(at + 2) / _Q,
+				bytes.decode_s16(at + 4) / _Q,
+				bytes.decode_s16(at + 6) / _Q
+			)
+			var length := q.length()
+			q = Quaternion.IDENTITY if length < 0.5 else q / length
+			frame.bone_poses[i] = Transform3D(Basis(q), _decode_vector(bytes, at + 8))
+			at += BONE_BYTES
+		if not _finite(frame):
+			return _fail(error, "frame holds non-finite numbers")
+	if flags & HAS_DEBUG:
+		if bytes.size() < at + 4:
+			return _fail(error, "frame truncated before its debug data")
+		var length := bytes.decode_u32(at)
+		if length > MAX_DEBUG_BYTES or bytes.size() < at + 4 + length:
+			return _fail(error, "frame debug data length %d is out of range" % length)
+		var parser := JSON.new()
+		if parser.parse(bytes.slice(at + 4, at + 4 + length).get_string_from_utf8()) != OK:
+			return _fail(error, "frame debug data is not valid JSON")
+		var parsed: Variant = parser.data
+		if not parsed is Dictionary:
+			return _fail(error, "frame debug data is not a dictionary")
+		var debug := parsed as Dictionary
+		frame.player = debug.get("player", {}) if debug.get("player") is Dictionary else {}
+		frame.game = debug.get("game", {}) if debug.get("game") is Dictionary else {}
+		at += 4 + length
+	if at != bytes.size():
+		return _fail(error, "frame has %d trailing bytes" % (bytes.size() - at))
+	return frame
+
+
+## [param value] as plain data: vectors and transforms become arrays of numbers, string names
+## strings; arrays and dictionaries are converted item by item; anything else becomes its text.
+static func plain(value: Variant) -> Variant:
+	match typeof(value):
+		TYPE_NIL, TYPE_BOOL, TYPE_INT, TYPE_FLOAT, TYPE_STRING:
+			return value
+		TYPE_STRING_NAME, TYPE_NODE_PATH:
+			return str(value)
+		TYPE_VECTOR2:
+			var v2 := value as Vector2
+			return [v2.x, v2.y]
+		TYPE_VECTOR3:
+			var v3 := value as Vector3
+			return [v3.x, v3.y, v3.z]
+		TYPE_QUATERNION:
+			var q := value as Quaternion
+			return [q.x, q.y, q.z, q.w]
+		TYPE_TRANSFORM3D:
+			var t := value as Transform3D
+			return plain(t.basis.x) + plain(t.basis.y) + plain(t.basis.z) + plain(t.origin)
+		TYPE_ARRAY:
+			var items: Array = []
+			for item: Variant in value as Array:
+				items.append(plain(item))
+			return items
+		TYPE_DICTIONARY:
+			var dict := {}
+			var source := value as Dictionary
+			for key: Variant in source:
+				dict[str(key)] = plain(source[key])
+			return dict
+	match typeof(value):
+		TYPE_PACKED_FLOAT32_ARRAY:
+			return Array(value as PackedFloat32Array)
+		TYPE_PACKED_FLOAT64_ARRAY:
+			return Array(value as PackedFloat64Array)
+		TYPE_PACKED_INT32_ARRAY:
+			return Array(value as PackedInt32Array)
+	return str(value)
+
+
+static func _fail(error: Array[String], message: String) -> UltraReplayFrame:
+	error.clear()
+	error.append(message)
+	return null
+
+
+static func _encode_vector(bytes: PackedByteArray, at: int, v: Vector3) -> int:
+	bytes.encode_float(at, v.x)
+	bytes.encode_float(at + 4, v.y)
+	bytes.encode_float(at + 8, v.z)
+	return at + 12
+
+
+static func _encode_basis(bytes: PackedByteArray, at: int, b: Basis) -> int:
+	at = _encode_vector(bytes, at, b.x)
+	at = _encode_vector(bytes, at, b.y)
+	return _encode_vector(bytes, at, b.z)
+
+
+static func _decode_vector(bytes: PackedByteArray, at: int) -> Vector3:
+	return Vector3(bytes.decode_float(at), bytes.decode_float(at + 4), bytes.decode_float(at + 8))
+
+
+static func _decode_basis(bytes: PackedByteArray, at: int) -> Basis:
+	return Basis(
+		_decode_vector(bytes, at), _decode_vector(bytes, at + 12), _decode_vector(bytes, at + 24)
+	)
+
+
+static func _finite(frame: UltraReplayFrame) -> bool:
+	if not frame.position.is_finite() or not frame.camera_transform.is_finite():
+		return false
+	if not is_finite(frame.camera_fov):
+		return false
+	for pose in frame.bone_poses:
+		if not pose.origin.is_finite():
+			return false
+	return true
