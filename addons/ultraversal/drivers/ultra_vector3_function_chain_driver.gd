@@ -1,0 +1,34 @@
+@tool
+@icon("res://addons/ultraversal/icons/driver_vector3.svg")
+class_name UltraVector3FunctionChainDriver
+extends UltraVector3Driver
+## A Vector3 driver that runs a chain of functions: the usual way to animate a channel.
+##
+## The first function gets the driver's target ([member UltraVector3Driver.default_target] or the
+## one set from code), each next one the result of the one before; the last result is returned.
+## With no functions the target itself is returned.
+## [codeblock]
+## [Constant (0, 1, 0), Damping 0.1]   # move to (0, 1, 0), halving the distance every 0.1 s
+## [/codeblock]
+
+## The functions, run top to bottom.
+@export var functions: Array[UltraVector3DriverFunction] = []:
+	set(value):
+		functions = value
+		emit_changed()
+
+
+## The functions of the chain, without empty slots.
+func get_nested() -> Array[UltraDriverResource]:
+	var nested: Array[UltraDriverResource] = []
+	for function in functions:
+		append_if_set(nested, function)
+	return nested
+
+
+func _drive(current: Vector3, delta: float, context: UltraDriverContext) -> Vector3:
+	var target := get_target(context)
+	for function in functions:
+		if function != null:
+			target = function.execute(target, current, delta, context)
+	return target
