@@ -5,31 +5,43 @@ extends RefCounted
 ## Drivers, functions and layers ([UltraDriverResource]) keep their per-frame values here, keyed by
 ## the piece itself, so one [code].tres[/code] can drive many users at once: each user (an
 ## [UltraAnimatorHelper], a tutorial script) owns one context and passes it to every call.
-## [br][br]Clearing a context resets every piece for that user at once.
+## [br][br]Clearing a context resets every piece for that user at once. Pieces are keyed by
+## instance id, so a context never keeps a preset alive. Calls without a context share
+## [method get_default].
 ## [br][br]A piece used twice in one tree (the same sub-resource on two channels) shares its
 ## values between both uses within one context: give each channel its own driver.
 
-## Piece → Dictionary of its runtime values.
+static var _default: UltraDriverContext
+
+## Piece instance id → Dictionary of its runtime values.
 var _data: Dictionary = {}
+
+
+## The context used by calls that pass none (one implicit user).
+static func get_default() -> UltraDriverContext:
+	if _default == null:
+		_default = UltraDriverContext.new()
+	return _default
 
 
 ## The runtime values of [param piece] in this context (created empty on first use). Pieces
 ## read and write it directly.
 func data_for(piece: Object) -> Dictionary:
-	if not _data.has(piece):
-		_data[piece] = {}
-	var data: Dictionary = _data[piece]
+	var id := piece.get_instance_id()
+	if not _data.has(id):
+		_data[id] = {}
+	var data: Dictionary = _data[id]
 	return data
 
 
 ## Whether [param piece] has runtime values here.
 func has_data(piece: Object) -> bool:
-	return _data.has(piece)
+	return _data.has(piece.get_instance_id())
 
 
 ## Forgets the runtime values of [param piece].
 func erase(piece: Object) -> void:
-	_data.erase(piece)
+	_data.erase(piece.get_instance_id())
 
 
 ## Forgets every runtime value (every piece starts afresh).

@@ -10,14 +10,12 @@ extends Resource
 ## [UltraDriverContext], one per user of the preset (each [UltraAnimatorHelper] owns one). So two
 ## players sharing one preset never see each other's runtime values, and editing the preset in the
 ## inspector reaches every running user on its next frame.
-## [br][br]Calls made without a context use the piece's own private one: handy for a single user
-## and in tests.
+## [br][br]Calls made without a context use [method UltraDriverContext.get_default]: fine for a
+## single user and in tests; every second user needs a context of its own.
 ## [codeblock]
 ## var context := UltraDriverContext.new()
 ## value = driver.drive(value, delta, context)
 ## [/codeblock]
-
-var _own_context: UltraDriverContext
 
 
 ## The pieces nested directly in this one (inner drivers, functions, layers), without nulls.
@@ -35,13 +33,9 @@ func reset(context: UltraDriverContext = null) -> void:
 		piece.reset(resolved)
 
 
-## [param context], or this piece's own context when it is [code]null[/code].
+## [param context], or the default context when it is [code]null[/code].
 func resolve_context(context: UltraDriverContext) -> UltraDriverContext:
-	if context != null:
-		return context
-	if _own_context == null:
-		_own_context = UltraDriverContext.new()
-	return _own_context
+	return context if context != null else UltraDriverContext.get_default()
 
 
 ## Every piece in the tree below [param root], [param root] first, depth first, each once.

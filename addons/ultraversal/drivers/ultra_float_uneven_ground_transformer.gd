@@ -5,9 +5,10 @@ extends UltraFloatTransformerDriver
 ## Adds the state's ground adjustment to its inner driver's result (the core Y offset on uneven
 ## ground): input [code]− adjustment[/code], output [code]+ adjustment[/code].
 ##
-## The adjustment (for the Default state: the lower foot's floor height minus the body's) is not
-## smoothed: it applies in full on the frame it is set, while the inner driver keeps smoothing its
-## own motion. Set it every frame, for example through
+## The adjustment (for the Default state: the lower foot's floor height minus the body's) is
+## taken out before the inner driver runs and added back after, so the inner driver animates the
+## pose as if on even ground, and a change of the adjustment is smoothed like any other motion of
+## the channel. Set it every frame, for example through
 ## [method UltraAnimatorHelper.set_ground_adjustment].
 
 

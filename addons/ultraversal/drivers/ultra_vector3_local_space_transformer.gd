@@ -33,9 +33,16 @@ func get_body_transform(context: UltraDriverContext = null) -> Transform3D:
 	return body
 
 
-## The body transform of this user's previous drive, or [code]null[/code] after a reset.
-func get_previous_body_transform(context: UltraDriverContext = null) -> Variant:
-	return resolve_context(context).data_for(self).get(&"previous_body")
+## Whether this user drove since the last reset (so a previous body transform exists).
+func has_previous_body_transform(context: UltraDriverContext = null) -> bool:
+	return resolve_context(context).data_for(self).has(&"previous_body")
+
+
+## The body transform of this user's previous drive (the current one after a reset).
+func get_previous_body_transform(context: UltraDriverContext = null) -> Transform3D:
+	var data := resolve_context(context).data_for(self)
+	var previous: Transform3D = data.get(&"previous_body", data.get(&"body", Transform3D()))
+	return previous
 
 
 func _transform_input(value: Vector3, context: UltraDriverContext) -> Vector3:
