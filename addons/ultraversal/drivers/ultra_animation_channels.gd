@@ -1,3 +1,4 @@
+@tool
 class_name UltraAnimationChannels
 extends RefCounted
 ## The values of every driven animation channel of one model: what the animator helpers write

@@ -1,3 +1,4 @@
+@tool
 class_name UltraDamping
 extends RefCounted
 ## Frame-rate independent damping (Freya Holmér's), as pure static functions.

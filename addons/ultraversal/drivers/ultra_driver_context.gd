@@ -1,3 +1,4 @@
+@tool
 class_name UltraDriverContext
 extends RefCounted
 ## The runtime values of one user of a driver preset: per piece, a small dictionary.

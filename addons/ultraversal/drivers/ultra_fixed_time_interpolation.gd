@@ -1,3 +1,4 @@
+@tool
 class_name UltraFixedTimeInterpolation
 extends RefCounted
 ## The arithmetic of the fixed-time interpolation drivers, as pure static functions.
