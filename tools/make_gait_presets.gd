@@ -19,9 +19,9 @@ func _walk() -> UltraGaitAnimation:
 	var a := UltraGaitAnimation.new()
 	a.resource_name = "Walk"
 	# The core is highest mid-stance (a walk vaults over the stance leg) and sways to it.
-	a.core_y_offset_curve = _damped(_points([[0.0, -0.03], [0.5, 0.01], [1.0, -0.03]], 0, 1), 0.04)
-	a.core_x_offset_curve = _damped(_points([[-1.0, 0.0], [0.0, -0.025], [1.0, 0.0]]), 0.08)
-	a.spine_twist_curve = _damped(_points([[-1.0, 0.14], [1.0, -0.14]]), 0.06)
+	a.core_y_offset_curve = _damped(_points([[0.0, -0.03], [0.5, 0.01], [1.0, -0.03]], 0, 1), 25)
+	a.core_x_offset_curve = _damped(_points([[-1.0, 0.0], [0.0, -0.025], [1.0, 0.0]]), 12.5)
+	a.spine_twist_curve = _damped(_points([[-1.0, 0.14], [1.0, -0.14]]), 16.7)
 	a.core_tilt = deg_to_rad(-3.0)
 	a.stance_half_width = 0.1
 	a.stance_foot_y_offset_curve = _points([[0.0, 0.0], [1.0, 0.0]], 0, 1)
@@ -38,9 +38,9 @@ func _run() -> UltraGaitAnimation:
 	var a := UltraGaitAnimation.new()
 	a.resource_name = "Run"
 	# A run drops into the stance leg and flies between steps: lowest mid-stance.
-	a.core_y_offset_curve = _damped(_points([[0.0, 0.02], [0.4, -0.07], [1.0, 0.02]], 0, 1), 0.03)
-	a.core_x_offset_curve = _damped(_points([[-1.0, 0.0], [0.0, -0.015], [1.0, 0.0]]), 0.06)
-	a.spine_twist_curve = _damped(_points([[-1.0, 0.26], [1.0, -0.26]]), 0.04)
+	a.core_y_offset_curve = _damped(_points([[0.0, 0.02], [0.4, -0.07], [1.0, 0.02]], 0, 1), 33.3)
+	a.core_x_offset_curve = _damped(_points([[-1.0, 0.0], [0.0, -0.015], [1.0, 0.0]]), 16.7)
+	a.spine_twist_curve = _damped(_points([[-1.0, 0.26], [1.0, -0.26]]), 25)
 	a.core_tilt = deg_to_rad(-9.0)
 	a.stance_half_width = 0.07
 	a.stance_foot_y_offset_curve = _points([[0.0, 0.0], [1.0, 0.0]], 0, 1)

@@ -125,7 +125,7 @@ func test_helper_gives_local_space_transformers_the_yaw_only_body_transform() ->
 func test_two_entities_sharing_a_preset_keep_their_own_runtime_values() -> void:
 	var offset := Vector3(0.25, 0.95, -0.05)
 	var damping := UltraVector3DampingFunction.new()
-	damping.smoothness = 0.1
+	damping.smoothness = 10.0
 	var constant := UltraVector3ConstantFunction.new()
 	constant.value = offset
 	var chain := UltraVector3FunctionChainDriver.new()

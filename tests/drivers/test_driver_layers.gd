@@ -32,7 +32,7 @@ static func _set_of(layers: Array[UltraDriverLayerBase]) -> UltraDriverLayerSet:
 
 func test_a_channel_without_override_damps_to_zero() -> void:
 	var layer := UltraDriverLayer.new()
-	layer.damp_to_zero_smoothness = 0.5
+	layer.damp_to_zero_smoothness = 2.0
 	assert_null(layer.get_core_x_offset_override())
 	var driver := layer.get_core_x_offset()
 	assert_not_null(driver, "the getter never returns null")

@@ -87,7 +87,7 @@ func test_damping_matches_the_formula_for_several_deltas() -> void:
 	for smoothness in SMOOTHNESSES:
 		var function := _damping(smoothness)
 		for delta in DELTAS:
-			var expected := lerpf(2.0, -3.0, 1.0 - pow(2.0, -delta / smoothness))
+			var expected := lerpf(2.0, -3.0, 1.0 - pow(2.0, -delta * smoothness))
 			assert_almost_eq(
 				function.execute(-3.0, 2.0, delta),
 				expected,
@@ -97,10 +97,10 @@ func test_damping_matches_the_formula_for_several_deltas() -> void:
 
 
 func test_damping_halves_distance_each_smoothness_interval() -> void:
-	var function := _damping(0.25)
+	var function := _damping(4.0)
 	assert_almost_eq(function.execute(10.0, 0.0, 0.25), 5.0, 1e-6, "one half-life: half way")
 	assert_almost_eq(function.execute(10.0, 0.0, 0.5), 7.5, 1e-6, "two half-lives: 3/4 of the way")
-	var vector := _vector_damping(0.25)
+	var vector := _vector_damping(4.0)
 	_assert_near3(vector.execute(Vector3(4, 8, -2), Vector3.ZERO, 0.25), Vector3(2, 4, -1), 1e-6)
 
 
@@ -131,15 +131,15 @@ func test_default_smoothness_is_twenty() -> void:
 
 func test_angle_damping_goes_the_short_way_across_pi() -> void:
 	var function := UltraFloatAngleDampingFunction.new()
-	function.smoothness = 0.1
+	function.smoothness = 10.0
 	var current := deg_to_rad(170.0)
 	var target := deg_to_rad(-170.0)
 	var next := function.execute(target, current, 0.1)
 	assert_almost_eq(next, deg_to_rad(180.0), 1e-5, "half of the 20° short way, past +180°")
-	var plain := _damping(0.1).execute(target, current, 0.1)
+	var plain := _damping(10.0).execute(target, current, 0.1)
 	assert_almost_eq(plain, 0.0, 1e-5, "plain damping would cut through 0°")
 	var vector := UltraVector3AngleDampingFunction.new()
-	vector.smoothness = 0.1
+	vector.smoothness = 10.0
 	var angles := vector.execute(Vector3(target, 0, -target), Vector3(current, 0, -current), 0.1)
 	_assert_near3(angles, Vector3(PI, 0, -PI), 1e-5, "each component the short way")
 
@@ -158,7 +158,7 @@ func test_chain_runs_functions_in_order_from_the_target() -> void:
 
 
 func test_chain_starts_from_the_target_set_from_code() -> void:
-	var driver := _chain([_damping(0.5)])
+	var driver := _chain([_damping(2.0)])
 	driver.default_target = 10.0
 	assert_almost_eq(driver.drive(0.0, 0.5), 5.0, 1e-6, "damps towards default_target")
 	driver.set_target(-10.0)
@@ -366,9 +366,9 @@ func test_editing_a_preset_smoothness_changes_the_next_output() -> void:
 	var context := UltraDriverContext.new()
 	assert_almost_eq(driver.drive(0.0, 1.0, context), 5.0, 1e-6)
 	watch_signals(damping)
-	damping.smoothness = 0.5
+	damping.smoothness = 2.0
 	assert_signal_emitted(damping, "changed")
-	assert_almost_eq(driver.drive(0.0, 1.0, context), 7.5, 1e-6, "the next drive uses λ = 0.5")
+	assert_almost_eq(driver.drive(0.0, 1.0, context), 7.5, 1e-6, "the next drive uses λ = 2")
 
 
 func test_editing_a_curve_changes_the_next_output() -> void:

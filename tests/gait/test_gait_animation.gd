@@ -90,10 +90,10 @@ func test_hands_swing_against_the_feet() -> void:
 	assert_almost_eq(pose.left_hand.x, -pose.right_hand.x, 1e-5, "mirrored sideways")
 
 
-func test_damping_curve_halves_the_distance_every_half_life() -> void:
+func test_damping_curve_halves_the_distance_smoothness_times_a_second() -> void:
 	var damping := UltraDampingCurve.new()
 	damping.curve = _line(1.0, 1.0)
-	damping.smoothness = 0.1
+	damping.smoothness = 10.0
 	assert_almost_eq(damping.sample_damped(0.0, 0.0, 0.1), 0.5, 1e-5)
 	assert_almost_eq(damping.sample_damped(0.0, 0.0, 0.2), 0.75, 1e-5)
 	assert_almost_eq(damping.sample_damped(0.0, 0.0, 0.1, false), 1.0, 1e-5, "undamped")

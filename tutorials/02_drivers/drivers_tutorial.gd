@@ -15,8 +15,8 @@ const ACTIONS := {
 ## The two targets Space toggles between (metres).
 const LOW_HEIGHT := 0.5
 const HIGH_HEIGHT := 2.5
-## The smoothness values S cycles through (seconds per halving).
-const SMOOTHNESS_STEPS: Array[float] = [0.25, 1.0, 0.05]
+## The smoothness values S cycles through (halvings per second).
+const SMOOTHNESS_STEPS: Array[float] = [4.0, 1.0, 20.0]
 
 ## The driver of the sphere's height: a preset, shared with the inspector.
 @export var height_driver: UltraFloatDriver
@@ -93,7 +93,7 @@ func _first_damping() -> UltraFloatDampingFunction:
 
 func _explanation() -> String:
 	var damping := _first_damping()
-	var smoothness := "—" if damping == null else "%.2f s" % damping.smoothness
+	var smoothness := "—" if damping == null else "%.1f /s" % damping.smoothness
 	return (
 		"\n"
 		. join(
@@ -106,7 +106,7 @@ func _explanation() -> String:
 					"Space  toggle the target (set_target from code): %.1f m"
 					% height_driver.get_target(context)
 				),
-				"S      change the damping's smoothness λ (the half-life): %s" % smoothness,
+				"S      change the damping's smoothness λ (halvings per second): %s" % smoothness,
 				"",
 				"Try: run the scene, Scene dock → Remote → Tutorial → Height Driver → Functions.",
 				"Drag Smoothness, add a Constant function before the Damping, or put the chain",

@@ -3,20 +3,22 @@ class_name UltraDamping
 extends RefCounted
 ## Frame-rate independent damping (Freya Holmér's), as pure static functions.
 ##
-## The thesis' formula, with [code]λ[/code] the smoothness:
+## The thesis writes it [code]a' = lerp(a, b, 1 − 2^(−Δt/λ))[/code] with [code]λ[/code] the
+## smoothness. Its presets (default 20, {damp 10}, {damp 30}, {damp 2}) only give the motion it
+## shows when the smoothness is a [i]rate[/i] — read as a half-life, 20 s would freeze a
+## channel — so Ultraversal uses the same damping with λ in halvings per second:
 ## [codeblock]
-## a' = lerp(a, b, 1 − 2^(−Δt/λ))
+## a' = lerp(a, b, 1 − 2^(−Δt·λ))      # the distance to the target halves λ times a second
 ## [/codeblock]
-## [code]λ[/code] is a half-life in seconds: every [code]λ[/code] seconds the distance to the
-## target halves, whatever the frame rate (one step of 2Δt equals two steps of Δt).
-## A smoothness of 0 (or less) snaps to the target.
+## It is frame-rate independent (one step of 2Δt equals two steps of Δt); the half-life is
+## [code]1/λ[/code] seconds. A smoothness of 0 (or less) turns the damping off: it snaps.
 
 
-## The lerp weight [code]1 − 2^(−Δt/λ)[/code] for one step of [param delta] seconds.
+## The lerp weight [code]1 − 2^(−Δt·λ)[/code] for one step of [param delta] seconds.
 static func weight(delta: float, smoothness: float) -> float:
 	if smoothness <= 0.0:
 		return 1.0
-	return 1.0 - pow(2.0, -delta / smoothness)
+	return 1.0 - pow(2.0, -delta * smoothness)
 
 
 ## [param current] damped towards [param target] over [param delta] seconds.

@@ -6,10 +6,10 @@ extends UltraVector3DriverFunction
 ##
 ## Freya Holmér's damping, [code]a' = lerp(a, b, 1 − 2^(−Δt/λ))[/code] with [code]a[/code] the
 ## current value, [code]b[/code] the target and [code]λ[/code] = [member smoothness]: the distance
-## halves every [member smoothness] seconds (see [UltraDamping]).
+## to the target halves λ times a second (see [UltraDamping] for the thesis' form).
 
-## λ: the seconds in which the distance to the target halves (0 snaps to the target).
-@export_range(0.0, 30.0, 0.001, "or_greater", "suffix:s") var smoothness := 20.0:
+## λ: how many times a second the distance to the target halves (0 snaps to the target).
+@export_range(0.0, 30.0, 0.001, "or_greater", "suffix:1/s") var smoothness := 20.0:
 	set(value):
 		smoothness = value
 		emit_changed()

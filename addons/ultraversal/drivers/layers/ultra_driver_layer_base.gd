@@ -52,9 +52,9 @@ const _OVERRIDE_GETTERS: Array[StringName] = [
 	&"get_right_elbow_y_rotation_override",
 ]
 
-## λ of the default drivers used for channels without an override: the seconds in which a
+## λ of the default drivers used for channels without an override: how many times a second a
 ## channel's distance to zero halves.
-@export_range(0.0, 5.0, 0.001, "or_greater", "suffix:s") var damp_to_zero_smoothness := 0.1:
+@export_range(0.0, 30.0, 0.01, "or_greater", "suffix:1/s") var damp_to_zero_smoothness := 10.0:
 	set(value):
 		damp_to_zero_smoothness = value
 		for driver: UltraDriverResource in _defaults.values():
