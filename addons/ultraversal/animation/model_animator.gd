@@ -1,0 +1,129 @@
+@tool
+@icon("res://addons/ultraversal/icons/animator.svg")
+class_name UltraModelAnimator
+extends SkeletonModifier3D
+## Base of the player model's procedural animators: a [SkeletonModifier3D] that publishes the
+## transforms of the body parts it moves ([member slot_transforms]).
+##
+## Subclasses override [method _resolve_bones] (look up bone indices, cache rest data) and
+## [method _animate] (pose the bones, once per skeleton update). Bone indices are looked up
+## again whenever a bone name export or the skeleton's bone list changes. Poses go through
+## [method set_bone_rotation] and [method set_bone_position], which refuse non-finite values,
+## so no NaN ever reaches a bone.
+
+## A body part whose transform the animators publish (for colliders and the replay).
+enum Slot {
+	PELVIS,
+	TORSO,
+	CHEST,
+	NECK,
+	HEAD,
+	EYES,
+	UPPER_ARM_L,
+	FOREARM_L,
+	HAND_L,
+	UPPER_ARM_R,
+	FOREARM_R,
+	HAND_R,
+	THIGH_L,
+	SHIN_L,
+	FOOT_L,
+	THIGH_R,
+	SHIN_R,
+	FOOT_R,
+}
+
+## The transform of every slot this animator moves, in the skeleton's space, as of its last
+## update. Keys are [enum Slot] values.
+var slot_transforms: Dictionary[int, Transform3D] = {}
+
+var _resolved_skeleton: Skeleton3D = null
+var _resolved_version := -1
+var _bones_valid := false
+## Slot → bone index, filled by subclasses in [method _resolve_bones].
+var _slot_bones: Dictionary[int, int] = {}
+
+
+func _process_modification_with_delta(delta: float) -> void:
+	var skeleton := get_skeleton()
+	if skeleton == null:
+		return
+	if skeleton != _resolved_skeleton or skeleton.get_version() != _resolved_version:
+		_resolved_skeleton = skeleton
+		_resolved_version = skeleton.get_version()
+		_slot_bones.clear()
+		_bones_valid = _resolve_bones(skeleton)
+	if not _bones_valid:
+		return
+	_animate(skeleton, delta)
+	for slot: int in _slot_bones:
+		slot_transforms[slot] = skeleton.get_bone_global_pose(_slot_bones[slot])
+
+
+## Looks up this animator's bones in [param skeleton]; returns whether all were found.
+## Override it (register published slots in [code]_slot_bones[/code]).
+func _resolve_bones(_skeleton: Skeleton3D) -> bool:
+	return false
+
+
+## Poses the bones for one skeleton update of [param _delta] seconds. Override it.
+func _animate(_skeleton: Skeleton3D, _delta: float) -> void:
+	pass
+
+
+## Forces the bone indices to be looked up again at the next update (call it from the setters
+## of bone name exports).
+func invalidate_bones() -> void:
+	_resolved_skeleton = null
+	_resolved_version = -1
+	_bones_valid = false
+	update_configuration_warnings()
+
+
+## Sets [param bone]'s pose rotation to [param rotation] (normalised) unless it is not finite or
+## near zero; returns whether it was set.
+static func set_bone_rotation(skeleton: Skeleton3D, bone: int, rotation: Quaternion) -> bool:
+	var length_squared := rotation.length_squared()
+	if not rotation.is_finite() or length_squared < 1e-8:
+		return false
+	skeleton.set_bone_pose_rotation(bone, rotation / sqrt(length_squared))
+	return true
+
+
+## Sets [param bone]'s pose position unless it is not finite; returns whether it was set.
+static func set_bone_position(skeleton: Skeleton3D, bone: int, position: Vector3) -> bool:
+	if not position.is_finite():
+		return false
+	skeleton.set_bone_pose_position(bone, position)
+	return true
+
+
+## [param value], or [param fallback] when it is NaN or infinite.
+static func finite_or(value: float, fallback: float = 0.0) -> float:
+	return value if is_finite(value) else fallback
+
+
+## The names of the bones this animator needs that [param skeleton] lacks.
+func _missing_bones(skeleton: Skeleton3D, names: Array[StringName]) -> PackedStringArray:
+	var missing := PackedStringArray()
+	for bone_name in names:
+		if skeleton.find_bone(bone_name) < 0:
+			missing.append(str(bone_name))
+	return missing
+
+
+## The bone name exports, for the configuration warning. Override it.
+func _bone_names() -> Array[StringName]:
+	return []
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := PackedStringArray()
+	var skeleton := get_skeleton()
+	if skeleton == null:
+		warnings.append("This animator must be a child of a Skeleton3D.")
+		return warnings
+	var missing := _missing_bones(skeleton, _bone_names())
+	if not missing.is_empty():
+		warnings.append("The skeleton has no bone named: %s." % ", ".join(missing))
+	return warnings

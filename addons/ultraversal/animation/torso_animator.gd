@@ -1,0 +1,164 @@
+@tool
+@icon("res://addons/ultraversal/icons/animator.svg")
+class_name UltraTorsoAnimator
+extends UltraModelAnimator
+## Poses the pelvis ([code]Core[/code]) and the three spine bones from eight parameters [2.4.1].
+##
+## The core moves by an offset and rotates by yaw, tilt and lean; the spine twists and curls,
+## each spine bone taking its share (influence) of the twist and the curl:
+## [codeblock]
+## y_rot          = Quaternion(UP, core_yaw)
+## core rotation  = y_rot * (tilt_quat * lean_quat)
+## core offset    = y_rot * Vector3(x, y + default_core_y_offset, z)
+## spine bone i   = twist(spine_twist * twist_influence_i) * curl(spine_curl * curl_influence_i)
+## [/codeblock]
+## Rotations apply on top of each bone's rest rotation; the offset is added to the core's rest
+## position (in the skeleton's space).
+
+#region Pose
+@export_group("Pose")
+## Sideways offset of the core (metres, +X is the model's right), turned by [member core_yaw].
+@export_range(-1.0, 1.0, 0.001, "or_less", "or_greater", "suffix:m") var core_x_offset := 0.0
+## Vertical offset of the core (metres), added to [member default_core_y_offset].
+@export_range(-1.0, 1.0, 0.001, "or_less", "or_greater", "suffix:m") var core_y_offset := 0.0
+## Forward/back offset of the core (metres, −Z is forward), turned by [member core_yaw].
+@export_range(-1.0, 1.0, 0.001, "or_less", "or_greater", "suffix:m") var core_z_offset := 0.0
+## Yaw of the whole torso about UP; also turns the core offsets.
+@export_range(-180.0, 180.0, 0.1, "radians_as_degrees") var core_yaw := 0.0
+## Tilt of the core about X (positive leans back, negative bends forward).
+@export_range(-90.0, 90.0, 0.1, "radians_as_degrees") var core_tilt := 0.0
+## Sideways lean of the core about Z (applied under the tilt).
+@export_range(-90.0, 90.0, 0.1, "radians_as_degrees") var core_lean := 0.0
+## Twist of the spine about its length (Y), shared out by the twist influences.
+@export_range(-180.0, 180.0, 0.1, "radians_as_degrees") var spine_twist := 0.0
+## Curl of the spine about X (negative curls forward), shared out by the curl influences.
+@export_range(-180.0, 180.0, 0.1, "radians_as_degrees") var spine_curl := 0.0
+#endregion
+
+#region Configuration
+@export_group("Configuration")
+## Added to every [member core_y_offset] (metres), e.g. to lower the whole body.
+@export_range(-1.0, 1.0, 0.001, "or_greater", "suffix:m") var default_core_y_offset := 0.0
+## Share of [member spine_twist] the lower spine takes.
+@export_range(0.0, 1.0, 0.01, "or_greater") var lower_spine_twist_influence := 0.2
+## Share of [member spine_twist] the middle spine takes.
+@export_range(0.0, 1.0, 0.01, "or_greater") var middle_spine_twist_influence := 0.3
+## Share of [member spine_twist] the upper spine takes.
+@export_range(0.0, 1.0, 0.01, "or_greater") var upper_spine_twist_influence := 0.5
+## Share of [member spine_curl] the lower spine takes.
+@export_range(0.0, 1.0, 0.01, "or_greater") var lower_spine_curl_influence := 0.3
+## Share of [member spine_curl] the middle spine takes.
+@export_range(0.0, 1.0, 0.01, "or_greater") var middle_spine_curl_influence := 0.3
+## Share of [member spine_curl] the upper spine takes.
+@export_range(0.0, 1.0, 0.01, "or_greater") var upper_spine_curl_influence := 0.4
+#endregion
+
+#region Bones
+@export_group("Bones")
+## The pelvis, root of the torso: moved by the offsets, rotated by yaw, tilt and lean.
+@export var core_bone: StringName = &"Core":
+	set(value):
+		core_bone = value
+		invalidate_bones()
+## The lowest spine bone.
+@export var lower_spine_bone: StringName = &"LowerSpine":
+	set(value):
+		lower_spine_bone = value
+		invalidate_bones()
+## The middle spine bone.
+@export var middle_spine_bone: StringName = &"MiddleSpine":
+	set(value):
+		middle_spine_bone = value
+		invalidate_bones()
+## The top spine bone (the chest).
+@export var upper_spine_bone: StringName = &"UpperSpine":
+	set(value):
+		upper_spine_bone = value
+		invalidate_bones()
+#endregion
+
+var _core := -1
+var _spine: PackedInt32Array = PackedInt32Array([-1, -1, -1])
+var _core_rest_position := Vector3.ZERO
+var _core_rest_rotation := Quaternion.IDENTITY
+var _spine_rest_rotations: Array[Quaternion] = [
+	Quaternion.IDENTITY, Quaternion.IDENTITY, Quaternion.IDENTITY
+]
+
+
+## The core's rotation for [param yaw], [param tilt] and [param lean]:
+## [code]y_rot * (tilt_quat * lean_quat)[/code].
+static func core_rotation(yaw: float, tilt: float, lean: float) -> Quaternion:
+	## y_rot = Quaternion(UP, core_yaw)
+	var y_rot := Quaternion(Vector3.UP, yaw)
+	## core rotation = y_rot * (tilt_quat * lean_quat): lean, then tilt, then yaw
+	return y_rot * (Quaternion(Vector3.RIGHT, tilt) * Quaternion(Vector3.BACK, lean))
+
+
+## The core's offset: [code]y_rot * Vector3(x, y + default_y, z)[/code].
+static func core_offset(x: float, y: float, z: float, default_y: float, yaw: float) -> Vector3:
+	## core offset = y_rot * Vector3(x, y + default_y, z)
+	return Quaternion(Vector3.UP, yaw) * Vector3(x, y + default_y, z)
+
+
+## A spine bone's rotation on top of its rest: [code]twist(twist) * curl(curl)[/code].
+static func spine_rotation(twist: float, curl: float) -> Quaternion:
+	## spine bone = twist(spine_twist * twist_influence) * curl(spine_curl * curl_influence)
+	return Quaternion(Vector3.UP, twist) * Quaternion(Vector3.RIGHT, curl)
+
+
+## How far the chest is pitched (radians, positive up) relative to the model: the core tilt
+## plus the spine curl the three spine bones take. The head animator subtracts it from the
+## look pitch.
+func torso_bend() -> float:
+	var curl_share := (
+		lower_spine_curl_influence + middle_spine_curl_influence + upper_spine_curl_influence
+	)
+	return finite_or(core_tilt) + finite_or(spine_curl) * curl_share
+
+
+func _resolve_bones(skeleton: Skeleton3D) -> bool:
+	_core = skeleton.find_bone(core_bone)
+	_spine[0] = skeleton.find_bone(lower_spine_bone)
+	_spine[1] = skeleton.find_bone(middle_spine_bone)
+	_spine[2] = skeleton.find_bone(upper_spine_bone)
+	if _core < 0 or _spine.has(-1):
+		return false
+	var core_rest := skeleton.get_bone_rest(_core)
+	_core_rest_position = core_rest.origin
+	_core_rest_rotation = core_rest.basis.get_rotation_quaternion()
+	for i in 3:
+		_spine_rest_rotations[i] = skeleton.get_bone_rest(_spine[i]).basis.get_rotation_quaternion()
+	_slot_bones[Slot.PELVIS] = _core
+	_slot_bones[Slot.TORSO] = _spine[1]
+	_slot_bones[Slot.CHEST] = _spine[2]
+	return true
+
+
+func _animate(skeleton: Skeleton3D, _delta: float) -> void:
+	var yaw := finite_or(core_yaw)
+	var offset := core_offset(
+		finite_or(core_x_offset),
+		finite_or(core_y_offset),
+		finite_or(core_z_offset),
+		finite_or(default_core_y_offset),
+		yaw
+	)
+	set_bone_position(skeleton, _core, _core_rest_position + offset)
+	var rotation := core_rotation(yaw, finite_or(core_tilt), finite_or(core_lean))
+	set_bone_rotation(skeleton, _core, rotation * _core_rest_rotation)
+	var twist := finite_or(spine_twist)
+	var curl := finite_or(spine_curl)
+	_pose_spine(skeleton, 0, twist * lower_spine_twist_influence, curl * lower_spine_curl_influence)
+	_pose_spine(
+		skeleton, 1, twist * middle_spine_twist_influence, curl * middle_spine_curl_influence
+	)
+	_pose_spine(skeleton, 2, twist * upper_spine_twist_influence, curl * upper_spine_curl_influence)
+
+
+func _pose_spine(skeleton: Skeleton3D, i: int, twist: float, curl: float) -> void:
+	set_bone_rotation(skeleton, _spine[i], _spine_rest_rotations[i] * spine_rotation(twist, curl))
+
+
+func _bone_names() -> Array[StringName]:
+	return [core_bone, lower_spine_bone, middle_spine_bone, upper_spine_bone]
