@@ -82,6 +82,7 @@ func get_slot_global_transform(slot: UltraModelAnimator.Slot) -> Transform3D:
 ## [signal slots_updated]. Called on each skeleton update.
 func publish_slots() -> void:
 	for animator in animators():
+		animator.publish_slots()
 		slot_transforms.merge(animator.slot_transforms, true)
 	slots_updated.emit()
 

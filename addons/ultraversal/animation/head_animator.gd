@@ -124,21 +124,35 @@ func _resolve_bones(skeleton: Skeleton3D) -> bool:
 
 
 func _animate(skeleton: Skeleton3D, _delta: float) -> void:
-	var yaw := finite_or(look_angle.x)
-	var split := pitch_split(
-		finite_or(look_angle.y),
-		current_torso_bend(),
-		look_y_angle_neck_influence_curve,
-		look_y_angle_head_influence_curve
-	)
-	set_bone_rotation(skeleton, _neck, _neck_rest_rotation * neck_rotation(yaw, split.x))
-	set_bone_rotation(
-		skeleton, _head, _head_rest_rotation * Quaternion(Vector3.RIGHT, finite_or(split.y))
-	)
-	var eyes := eyes_transform(skeleton)
-	slot_transforms[Slot.EYES] = eyes
-	if camera != null and is_instance_valid(camera) and eyes.origin.is_finite():
-		camera.global_transform = skeleton.global_transform * eyes
+	var look := look_angle if look_angle.is_finite() else Vector2.ZERO
+	var bend := torso.torso_bend() if torso != null else torso_bend
+	## diff = look pitch − torso bend (sampled in degrees, by its size)
+	var diff := absf(rad_to_deg(look.y - bend)) if is_finite(bend) else absf(rad_to_deg(look.y))
+	## pitch = wrap(look.y, −180°..180°) × curve(diff)
+	var pitch := wrapf(look.y, -PI, PI)
+	var neck_curve := look_y_angle_neck_influence_curve
+	var head_curve := look_y_angle_head_influence_curve
+	var neck_pitch := pitch * (1.0 if neck_curve == null else neck_curve.sample(diff))
+	var head_pitch := pitch * (0.0 if head_curve == null else head_curve.sample(diff))
+	## neck = Quaternion(UP, look.x) * Quaternion(RIGHT, neck pitch): pitch first, then yaw
+	var neck := Quaternion(Vector3.UP, look.x) * Quaternion(Vector3.RIGHT, neck_pitch)
+	## head = Quaternion(RIGHT, head pitch): no yaw
+	var head := Quaternion(Vector3.RIGHT, head_pitch)
+	# No NaN reaches a bone (a NaN curve value would give a NaN quaternion).
+	if neck.is_finite() and head.is_finite():
+		skeleton.set_bone_pose_rotation(_neck, (_neck_rest_rotation * neck).normalized())
+		skeleton.set_bone_pose_rotation(_head, (_head_rest_rotation * head).normalized())
+	if camera != null and is_instance_valid(camera):
+		var eyes := eyes_transform(skeleton)
+		if eyes.is_finite():
+			camera.global_transform = skeleton.global_transform * eyes
+
+
+## Also publishes [constant UltraModelAnimator.Slot.EYES] ([method eyes_transform]).
+func publish_slots() -> void:
+	super()
+	if _bones_valid and _resolved_skeleton != null and is_instance_valid(_resolved_skeleton):
+		slot_transforms[Slot.EYES] = eyes_transform(_resolved_skeleton)
 
 
 ## The eyes' transform in the skeleton's space: the head's rotation since rest applied to a view

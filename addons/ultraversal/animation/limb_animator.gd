@@ -68,7 +68,10 @@ const _SLOTS := [
 @export var end_rotation_mode := UltraLimbIK.EndMode.LOCAL
 ## The end bone's rotation (Euler angles, YXZ order).
 @export_custom(PROPERTY_HINT_RANGE, "-180,180,0.1,radians_as_degrees")
-var end_rotation := Vector3.ZERO
+var end_rotation := Vector3.ZERO:
+	set(value):
+		end_rotation = value
+		_end_value = Quaternion.from_euler(value) if value.is_finite() else Quaternion.IDENTITY
 #endregion
 
 #region Torso
@@ -113,6 +116,8 @@ var _len_lower := 0.0
 var _upper_align := Quaternion.IDENTITY
 var _lower_align := Quaternion.IDENTITY
 var _end_rest_rotation := Quaternion.IDENTITY
+## [member end_rotation] as a quaternion (kept by its setter).
+var _end_value := Quaternion.IDENTITY
 var _end_rest_global_rotation := Quaternion.IDENTITY
 
 
@@ -159,32 +164,26 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	if _parent >= 0:
 		parent_global = skeleton.get_bone_global_pose(_parent)
 	var root := parent_global * skeleton.get_bone_pose_position(_upper)
+	var target := target_position
+	if target_node != null:
+		target = current_target(skeleton)
 	var yaw := torso.core_yaw if torso != null else core_yaw
 	UltraLimbIK.solve(
-		root,
-		current_target(skeleton),
-		_len_upper,
-		_len_lower,
-		bend_vector,
-		joint_spin_angle,
-		yaw,
-		pose
+		root, target, _len_upper, _len_lower, bend_vector, joint_spin_angle, yaw, pose
 	)
 	# Solver frames → bone frames (identity when the bones' +Y points to their child).
 	var upper_global := pose.upper_rotation * _upper_align
 	var lower_global := pose.lower_rotation * _lower_align
-	var parent_rotation := parent_global.basis.get_rotation_quaternion()
-	if not set_bone_rotation(skeleton, _upper, parent_rotation.inverse() * upper_global):
-		return
-	set_bone_rotation(skeleton, _lower, upper_global.inverse() * lower_global)
-	var value := Quaternion.from_euler(end_rotation) if end_rotation.is_finite() else Quaternion()
+	var upper_local := parent_global.basis.get_rotation_quaternion().inverse() * upper_global
+	var lower_local := upper_global.inverse() * lower_global
+	var end_local := _end_rest_rotation * _end_value
 	if end_rotation_mode == UltraLimbIK.EndMode.GLOBAL:
-		var end_global := UltraLimbIK.end_rotation(
-			UltraLimbIK.EndMode.GLOBAL, lower_global, value * _end_rest_global_rotation
-		)
-		set_bone_rotation(skeleton, _end, lower_global.inverse() * end_global)
-	else:
-		set_bone_rotation(skeleton, _end, _end_rest_rotation * value)
+		end_local = lower_global.inverse() * (_end_value * _end_rest_global_rotation)
+	# No NaN reaches a bone: all three checked before any is set (inlined set_bone_rotation).
+	if upper_local.is_finite() and lower_local.is_finite() and end_local.is_finite():
+		skeleton.set_bone_pose_rotation(_upper, upper_local.normalized())
+		skeleton.set_bone_pose_rotation(_lower, lower_local.normalized())
+		skeleton.set_bone_pose_rotation(_end, end_local.normalized())
 
 
 func _bone_names() -> Array[StringName]:

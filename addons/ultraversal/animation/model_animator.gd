@@ -6,7 +6,8 @@ extends SkeletonModifier3D
 ## transforms of the body parts it moves ([member slot_transforms]).
 ##
 ## Subclasses override [method _resolve_bones] (look up bone indices, cache rest data) and
-## [method _animate] (pose the bones, once per skeleton update). Bone indices are looked up
+## [method _animate] (pose the bones, once per skeleton update); [method publish_slots] reads
+## the final pose into [member slot_transforms]. Bone indices are looked up
 ## again whenever a bone name export or the skeleton's bone list changes. Poses go through
 ## [method set_bone_rotation] and [method set_bone_position], which refuse non-finite values,
 ## so no NaN ever reaches a bone.
@@ -33,8 +34,8 @@ enum Slot {
 	FOOT_R,
 }
 
-## The transform of every slot this animator moves, in the skeleton's space, as of its last
-## update. Keys are [enum Slot] values.
+## The transform of every slot this animator moves, in the skeleton's space, as of the last
+## [method publish_slots]. Keys are [enum Slot] values.
 var slot_transforms: Dictionary[int, Transform3D] = {}
 
 var _resolved_skeleton: Skeleton3D = null
@@ -53,9 +54,17 @@ func _process_modification_with_delta(delta: float) -> void:
 		_resolved_version = skeleton.get_version()
 		_slot_bones.clear()
 		_bones_valid = _resolve_bones(skeleton)
-	if not _bones_valid:
+	if _bones_valid:
+		_animate(skeleton, delta)
+
+
+## Fills [member slot_transforms] from the skeleton's current pose. [UltraPlayerModel] calls it
+## on every [signal Skeleton3D.skeleton_updated], when the pose is final (modified poses are
+## only readable during that signal and [signal SkeletonModifier3D.modification_processed]).
+func publish_slots() -> void:
+	var skeleton := _resolved_skeleton
+	if not _bones_valid or skeleton == null or not is_instance_valid(skeleton):
 		return
-	_animate(skeleton, delta)
 	for slot: int in _slot_bones:
 		slot_transforms[slot] = skeleton.get_bone_global_pose(_slot_bones[slot])
 

@@ -136,28 +136,52 @@ func _resolve_bones(skeleton: Skeleton3D) -> bool:
 
 
 func _animate(skeleton: Skeleton3D, _delta: float) -> void:
-	var yaw := finite_or(core_yaw)
-	var offset := core_offset(
-		finite_or(core_x_offset),
-		finite_or(core_y_offset),
-		finite_or(core_z_offset),
-		finite_or(default_core_y_offset),
-		yaw
+	var yaw := core_yaw
+	var x := core_x_offset
+	var y := core_y_offset + default_core_y_offset
+	var z := core_z_offset
+	var tilt := core_tilt
+	var lean := core_lean
+	var twist := spine_twist
+	var curl := spine_curl
+	# One check for all eight (a sum is finite only when every term is); slow path otherwise.
+	if not is_finite(yaw + x + y + z + tilt + lean + twist + curl):
+		yaw = finite_or(yaw)
+		x = finite_or(x)
+		y = finite_or(core_y_offset) + finite_or(default_core_y_offset)
+		z = finite_or(z)
+		tilt = finite_or(tilt)
+		lean = finite_or(lean)
+		twist = finite_or(twist)
+		curl = finite_or(curl)
+	# The formulas of core_rotation(), core_offset() and spine_rotation(), inlined.
+	## y_rot = Quaternion(UP, core_yaw)
+	var y_rot := Quaternion(Vector3.UP, yaw)
+	## core offset = y_rot * Vector3(x, y + default_y, z)
+	var position := _core_rest_position + y_rot * Vector3(x, y, z)
+	## core rotation = y_rot * (tilt_quat * lean_quat)
+	var rotation := y_rot * (Quaternion(Vector3.RIGHT, tilt) * Quaternion(Vector3.BACK, lean))
+	## spine bone i = twist(spine_twist * twist_influence_i) * curl(spine_curl * curl_influence_i)
+	var lower := (
+		Quaternion(Vector3.UP, twist * lower_spine_twist_influence)
+		* Quaternion(Vector3.RIGHT, curl * lower_spine_curl_influence)
 	)
-	set_bone_position(skeleton, _core, _core_rest_position + offset)
-	var rotation := core_rotation(yaw, finite_or(core_tilt), finite_or(core_lean))
-	set_bone_rotation(skeleton, _core, rotation * _core_rest_rotation)
-	var twist := finite_or(spine_twist)
-	var curl := finite_or(spine_curl)
-	_pose_spine(skeleton, 0, twist * lower_spine_twist_influence, curl * lower_spine_curl_influence)
-	_pose_spine(
-		skeleton, 1, twist * middle_spine_twist_influence, curl * middle_spine_curl_influence
+	var middle := (
+		Quaternion(Vector3.UP, twist * middle_spine_twist_influence)
+		* Quaternion(Vector3.RIGHT, curl * middle_spine_curl_influence)
 	)
-	_pose_spine(skeleton, 2, twist * upper_spine_twist_influence, curl * upper_spine_curl_influence)
-
-
-func _pose_spine(skeleton: Skeleton3D, i: int, twist: float, curl: float) -> void:
-	set_bone_rotation(skeleton, _spine[i], _spine_rest_rotations[i] * spine_rotation(twist, curl))
+	var upper := (
+		Quaternion(Vector3.UP, twist * upper_spine_twist_influence)
+		* Quaternion(Vector3.RIGHT, curl * upper_spine_curl_influence)
+	)
+	# No NaN reaches a bone: everything checked before anything is set.
+	if not (position.is_finite() and (rotation * lower * middle * upper).is_finite()):
+		return
+	skeleton.set_bone_pose_position(_core, position)
+	skeleton.set_bone_pose_rotation(_core, (rotation * _core_rest_rotation).normalized())
+	skeleton.set_bone_pose_rotation(_spine[0], (_spine_rest_rotations[0] * lower).normalized())
+	skeleton.set_bone_pose_rotation(_spine[1], (_spine_rest_rotations[1] * middle).normalized())
+	skeleton.set_bone_pose_rotation(_spine[2], (_spine_rest_rotations[2] * upper).normalized())
 
 
 func _bone_names() -> Array[StringName]:
