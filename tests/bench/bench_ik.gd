@@ -13,6 +13,7 @@ extends SceneTree
 ## parameters changing every frame, timed per skeleton update from the marker to the end of
 ## [UltraPlayerModel]'s slot publishing on [signal Skeleton3D.skeleton_updated] (meshes
 ## removed: the animators are timed, not the bone attachments).
+## [br]Every figure is the best of [constant ROUNDS] runs (the machines are shared).
 ## [br]Run: [code]make bench[/code] (or [code]tools/godot.sh --fixed --headless --path .
 ## --script res://tests/bench/bench_ik.gd[/code]).
 
@@ -22,6 +23,8 @@ const IK_SKELETONS := 64
 const IK_FRAMES := 200
 const ANIM_FRAMES := 120
 const WARMUP_FRAMES := 10
+## Each figure is the best of this many runs.
+const ROUNDS := 3
 
 var _elapsed_usec := 0
 var _samples := 0
@@ -43,10 +46,15 @@ func _initialize() -> void:
 
 func _run() -> void:
 	print("# Godot %s, %s" % [Engine.get_version_info()["string"], OS.get_processor_name()])
-	var gdscript_solve := _bench_solver()
+	# The best of ROUNDS interleaved runs: this machine is shared, and noise only adds time.
+	var gdscript_solve := INF
+	var native := INF
+	var ours := INF
+	for round in ROUNDS:
+		gdscript_solve = minf(gdscript_solve, _bench_solver())
+		native = minf(native, await _bench_limb_update(true, round == 0))
+		ours = minf(ours, await _bench_limb_update(false, round == 0))
 	print("BENCH ik_solve_gdscript %.3f us" % gdscript_solve)
-	var native := await _bench_limb_update(true)
-	var ours := await _bench_limb_update(false)
 	print("BENCH ik_solve_native_twoboneik3d %.3f us" % native)
 	print("BENCH ik_update_gdscript_limb_animator %.3f us" % ours)
 	print("BENCH ik_ratio_gdscript_vs_native %.2f x" % (ours / maxf(native, 1e-6)))
@@ -57,7 +65,9 @@ func _run() -> void:
 		)
 	)
 	for n: int in [1, 50, 200]:
-		var per_character := await _bench_characters(n)
+		var per_character := INF
+		for round in ROUNDS:
+			per_character = minf(per_character, await _bench_characters(n))
 		print("BENCH anim_update_per_character_%d %.3f us" % [n, per_character])
 	quit(0)
 
@@ -86,7 +96,7 @@ func _bench_solver() -> float:
 
 
 #region One limb: native TwoBoneIK3D vs UltraLimbAnimator
-func _bench_limb_update(native: bool) -> float:
+func _bench_limb_update(native: bool, report: bool) -> float:
 	var holder := Node3D.new()
 	root.add_child(holder)
 	var targets: Array[Node3D] = []
@@ -142,12 +152,13 @@ func _bench_limb_update(native: bool) -> float:
 					i * 2.0 - 0.3 - 0.15 * sin(s), 1.2 + 0.15 * cos(s * 0.7), -0.25 - 0.1 * sin(s)
 				)
 	)
-	print(
-		(
-			"# %s: largest hand-to-target distance %.6f m"
-			% ["TwoBoneIK3D" if native else "UltraLimbAnimator", max_miss]
+	if report:
+		print(
+			(
+				"# %s: largest hand-to-target distance %.6f m"
+				% ["TwoBoneIK3D" if native else "UltraLimbAnimator", max_miss]
+			)
 		)
-	)
 	holder.free()
 	return usec
 
