@@ -1,12 +1,7 @@
 class_name UltraAnimTest
 extends UltraTest
-## Base of the IK and animation suites: UltraTest with near-equality messages that format.
-##
-## UltraTest's [method assert_vector3_near] and [method assert_quaternion_near] build their
-## messages with [code]%.6g[/code], which Godot's [code]%[/code] operator does not support (it
-## logs an engine error on every call, failing the run). These overrides use [code]%.7f[/code];
-## drop them once tests/framework/ultra_test.gd is fixed.
-## Also builds mannequins with their skeleton updated by hand ([method add_mannequin]).
+## Base of the IK and animation suites: builds mannequins whose skeleton is updated by hand
+## ([method add_mannequin]) and captures the poses the modifiers produce.
 
 ## The mannequin scene the animation suites pose.
 const MANNEQUIN_PATH := "res://scenes/mannequin/mannequin.tscn"
@@ -14,24 +9,6 @@ const MANNEQUIN_PATH := "res://scenes/mannequin/mannequin.tscn"
 ## Skeleton instance id → the bones' global poses at its last update.
 var _captured: Dictionary[int, Array] = {}
 var _updates := 0
-
-
-## Asserts [param actual] is within [param tolerance] of [param expected] (distance).
-func assert_vector3_near(
-	actual: Vector3, expected: Vector3, tolerance: float, message: String = ""
-) -> void:
-	var distance := actual.distance_to(expected)
-	var detail := "%s ≈ %s (distance %.7f > %.7f)" % [actual, expected, distance, tolerance]
-	assert_true(distance <= tolerance, _join(message, detail))
-
-
-## Asserts two rotations differ by at most [param tolerance_radians] (q and −q are equal).
-func assert_quaternion_near(
-	actual: Quaternion, expected: Quaternion, tolerance_radians: float, message: String = ""
-) -> void:
-	var angle := rotation_between(actual, expected)
-	var detail := "%s ≈ %s (%.7f rad apart > %.7f)" % [actual, expected, angle, tolerance_radians]
-	assert_true(angle <= tolerance_radians, _join(message, detail))
 
 
 ## Instances the mannequin, with its skeleton updated only by [method advance]; returns it.

@@ -116,10 +116,12 @@ func test_helper_gives_local_space_transformers_the_yaw_only_body_transform() ->
 	_build([state], Vector3(2, 0.5, 3), Vector3(0.4, PI / 2, 0))
 	await step_physics(1)
 	var body := Transform3D(Basis(Vector3.UP, PI / 2), Vector3(2, 0.5, 3))
-	_assert_near3(_channels().left_hand_position, body * offset, 1e-4, "pitch ignored")
+	assert_vector3_near(_channels().left_hand_position, body * offset, 1e-4, "pitch ignored")
 	entity.position += Vector3(0, 0, -1)
 	await step_physics(1)
-	_assert_near3(_channels().left_hand_position, body.translated(Vector3(0, 0, -1)) * offset, 1e-4)
+	assert_vector3_near(
+		_channels().left_hand_position, body.translated(Vector3(0, 0, -1)) * offset, 1e-4
+	)
 
 
 func test_two_entities_sharing_a_preset_keep_their_own_runtime_values() -> void:
@@ -141,14 +143,16 @@ func test_two_entities_sharing_a_preset_keep_their_own_runtime_values() -> void:
 	for body: Node3D in [first, second]:
 		var channels := UltraAnimationChannels.for_node(body)
 		var expected := Transform3D(Basis(Vector3.UP, body.rotation.y), body.position) * offset
-		_assert_near3(channels.right_hand_position, expected, 1e-3, "%s's hand" % body.name)
+		assert_vector3_near(channels.right_hand_position, expected, 1e-3, "%s's hand" % body.name)
 	first.position.z += 0.5
 	second.position.z -= 0.5
 	await step_physics(1)
 	for body: Node3D in [first, second]:
 		var channels := UltraAnimationChannels.for_node(body)
 		var expected := Transform3D(Basis(Vector3.UP, body.rotation.y), body.position) * offset
-		_assert_near3(channels.right_hand_position, expected, 1e-3, "moved with %s" % body.name)
+		assert_vector3_near(
+			channels.right_hand_position, expected, 1e-3, "moved with %s" % body.name
+		)
 
 
 func test_states_share_the_entity_channels() -> void:
@@ -200,8 +204,3 @@ func test_helper_passes_slope_and_ground_values_to_its_transformers() -> void:
 	await step_physics(1)
 	assert_almost_eq(_channels().core_tilt, -0.3, 1e-6)
 	assert_almost_eq(_channels().core_y_offset, -0.1, 1e-6)
-
-
-func _assert_near3(actual: Vector3, expected: Vector3, tolerance: float, message := "") -> void:
-	var detail := "%s ≈ %s (distance %s)" % [actual, expected, actual.distance_to(expected)]
-	assert_true(actual.distance_to(expected) <= tolerance, "%s %s" % [message, detail])

@@ -101,7 +101,9 @@ func test_damping_halves_distance_each_smoothness_interval() -> void:
 	assert_almost_eq(function.execute(10.0, 0.0, 0.25), 5.0, 1e-6, "one half-life: half way")
 	assert_almost_eq(function.execute(10.0, 0.0, 0.5), 7.5, 1e-6, "two half-lives: 3/4 of the way")
 	var vector := _vector_damping(4.0)
-	_assert_near3(vector.execute(Vector3(4, 8, -2), Vector3.ZERO, 0.25), Vector3(2, 4, -1), 1e-6)
+	assert_vector3_near(
+		vector.execute(Vector3(4, 8, -2), Vector3.ZERO, 0.25), Vector3(2, 4, -1), 1e-6
+	)
 
 
 func test_damping_is_frame_rate_independent() -> void:
@@ -117,7 +119,7 @@ func test_damping_is_frame_rate_independent() -> void:
 			var v_twice := vector.execute(
 				target, vector.execute(target, Vector3.ZERO, delta), delta
 			)
-			_assert_near3(v_once, v_twice, 1e-6, "Vector3 λ=%s Δt=%s" % [smoothness, delta])
+			assert_vector3_near(v_once, v_twice, 1e-6, "Vector3 λ=%s Δt=%s" % [smoothness, delta])
 
 
 func test_zero_smoothness_snaps_to_the_target() -> void:
@@ -141,7 +143,7 @@ func test_angle_damping_goes_the_short_way_across_pi() -> void:
 	var vector := UltraVector3AngleDampingFunction.new()
 	vector.smoothness = 10.0
 	var angles := vector.execute(Vector3(target, 0, -target), Vector3(current, 0, -current), 0.1)
-	_assert_near3(angles, Vector3(PI, 0, -PI), 1e-5, "each component the short way")
+	assert_vector3_near(angles, Vector3(PI, 0, -PI), 1e-5, "each component the short way")
 
 
 #endregion
@@ -188,14 +190,16 @@ func test_angle_functions_store_radians() -> void:
 	assert_almost_eq(addition.execute(0.5, 0.0, 0.1), 0.5 - deg_to_rad(80.0), 1e-6)
 	var vector := UltraVector3AngleConstantFunction.new()
 	vector.angles_degrees = Vector3(90, 0, -45)
-	_assert_near3(
+	assert_vector3_near(
 		vector.execute(Vector3.ZERO, Vector3.ZERO, 0.1), Vector3(PI / 2, 0, -PI / 4), 1e-6
 	)
 	var vector_add := UltraVector3AngleAdditionFunction.new()
 	vector_add.angles_degrees = Vector3(180, 0, 0)
-	_assert_near3(vector_add.execute(Vector3.ONE, Vector3.ZERO, 0.1), Vector3(1 + PI, 1, 1), 1e-6)
+	assert_vector3_near(
+		vector_add.execute(Vector3.ONE, Vector3.ZERO, 0.1), Vector3(1 + PI, 1, 1), 1e-6
+	)
 	var to_rad := UltraVector3ToRadFunction.new()
-	_assert_near3(
+	assert_vector3_near(
 		to_rad.execute(Vector3(180, 90, 0), Vector3.ZERO, 0.1), Vector3(PI, PI / 2, 0), 1e-6
 	)
 
@@ -214,7 +218,7 @@ func test_time_curve_samples_at_progress() -> void:
 	var vector := UltraVector3TimeCurveFunction.new()
 	vector.y_over_time = curve
 	vector.set_progress(0.5)
-	_assert_near3(
+	assert_vector3_near(
 		vector.execute(Vector3(1, 1, 1), Vector3.ZERO, 0.1),
 		Vector3(1, 5, 1),
 		1e-5,
@@ -258,7 +262,7 @@ func test_fixed_time_interpolation_sends_code_targets_to_its_inner_driver() -> v
 	vector.inner = _vector_code_controlled(Vector3(4, 0, 0))
 	vector.duration = 1.0
 	vector.drive(Vector3.ZERO, 0.5)
-	_assert_near3(vector.drive(Vector3.ZERO, 0.5), Vector3(2, 0, 0), 1e-6, "Vector3 half way")
+	assert_vector3_near(vector.drive(Vector3.ZERO, 0.5), Vector3(2, 0, 0), 1e-6, "Vector3 half way")
 
 
 #endregion
@@ -271,12 +275,12 @@ func test_local_space_round_trip_is_identity() -> void:
 		var driver := _local_space(UltraVector3PassThroughDriver.new(), cancel)
 		driver.set_body_transform(body)
 		var point := Vector3(0.4, 1.2, -2.0)
-		_assert_near3(driver.drive(point, 0.1), point, 1e-5, "global→local→global")
+		assert_vector3_near(driver.drive(point, 0.1), point, 1e-5, "global→local→global")
 	var offset := _local_space(_vector_code_controlled(Vector3(-0.3, 1, 0)), false)
 	offset.set_body_transform(body)
 	var out := offset.drive(Vector3.ZERO, 0.1)
-	_assert_near3(out, body * Vector3(-0.3, 1, 0), 1e-5, "offsets come out global")
-	_assert_near3(body.affine_inverse() * out, Vector3(-0.3, 1, 0), 1e-5, "and back")
+	assert_vector3_near(out, body * Vector3(-0.3, 1, 0), 1e-5, "offsets come out global")
+	assert_vector3_near(body.affine_inverse() * out, Vector3(-0.3, 1, 0), 1e-5, "and back")
 
 
 func test_cancel_out_movement_keeps_limbs_with_the_body_without_lag() -> void:
@@ -294,7 +298,7 @@ func test_cancel_out_movement_keeps_limbs_with_the_body_without_lag() -> void:
 		results[cancel] = driver.drive(hand, 1.0 / 60.0)
 	var with_cancel: Vector3 = results[true]
 	var without: Vector3 = results[false]
-	_assert_near3(with_cancel, after * offset, 1e-5, "the previous transform: no lag")
+	assert_vector3_near(with_cancel, after * offset, 1e-5, "the previous transform: no lag")
 	assert_gt(without.distance_to(after * offset), 0.5, "the current transform: the hand trails")
 
 
@@ -311,12 +315,14 @@ func test_slope_angle_transformers() -> void:
 	foot.inner = _vector_code_controlled(Vector3(0, 0, -1))
 	foot.set_slope_angle(0.3)
 	var out := foot.drive(Vector3.ZERO, 0.1)
-	_assert_near3(out, Vector3(0, 0, -1).rotated(Vector3.RIGHT, -0.3), 1e-6)
+	assert_vector3_near(out, Vector3(0, 0, -1).rotated(Vector3.RIGHT, -0.3), 1e-6)
 	assert_lt(out.y, 0.0, "downhill: a forward offset goes down")
 	var pass_vector := UltraVector3SlopeAngleTransformer.new()
 	pass_vector.inner = UltraVector3PassThroughDriver.new()
 	pass_vector.set_slope_angle(0.7)
-	_assert_near3(pass_vector.drive(Vector3(1, 2, 3), 0.1), Vector3(1, 2, 3), 1e-5, "round trip")
+	assert_vector3_near(
+		pass_vector.drive(Vector3(1, 2, 3), 0.1), Vector3(1, 2, 3), 1e-5, "round trip"
+	)
 
 
 func test_uneven_ground_adds_the_adjustment_unsmoothed() -> void:
@@ -427,14 +433,7 @@ func test_a_preset_saves_and_loads_with_its_nested_pieces() -> void:
 	var chain := loaded.inner as UltraVector3FunctionChainDriver
 	assert_not_null(chain, "the inner chain survives")
 	assert_eq((chain.functions[1] as UltraVector3DampingFunction).smoothness, 0.3)
-	_assert_near3(loaded.drive(Vector3(1, 2, 3), 0.1), Vector3(1, 2, 3), 1e-6)
+	assert_vector3_near(loaded.drive(Vector3(1, 2, 3), 0.1), Vector3(1, 2, 3), 1e-6)
 	DirAccess.remove_absolute(ProjectSettings.globalize_path(path))
 
-
 #endregion
-
-
-## Vector near-equality (UltraTest.assert_vector3_near formats with %g, which GDScript lacks).
-func _assert_near3(actual: Vector3, expected: Vector3, tolerance: float, message := "") -> void:
-	var detail := "%s ≈ %s (distance %s)" % [actual, expected, actual.distance_to(expected)]
-	assert_true(actual.distance_to(expected) <= tolerance, "%s %s" % [message, detail])

@@ -37,22 +37,22 @@ func test_driver_layers_tutorial_stacks_toggles_and_chooses() -> void:
 	await step_physics(90)
 	var channels := animator.get_channels()
 	var local_hand := animator.get_body_transform().affine_inverse() * channels.left_hand_position
-	_assert_near3(local_hand, Vector3(-0.3, 1.9, 0), 0.05, "Pose A (arms up) over Base")
+	assert_vector3_near(local_hand, Vector3(-0.3, 1.9, 0), 0.05, "Pose A (arms up) over Base")
 	await tap(&"layers_toggle_balancing")
 	await step_physics(90)
 	var balancing: bool = tutorial.call(&"is_balancing")
 	assert_true(balancing, "Balancing on")
 	local_hand = animator.get_body_transform().affine_inverse() * channels.left_hand_position
-	_assert_near3(local_hand, Vector3(-0.8, 1.25, 0), 0.05, "Balancing on top")
+	assert_vector3_near(local_hand, Vector3(-0.8, 1.25, 0), 0.05, "Balancing on top")
 	await tap(&"layers_choose_pose")
 	await step_physics(90)
 	assert_almost_eq(channels.core_y_offset, -0.4, 0.01, "Pose B (crouch) lowers the core")
 	local_hand = animator.get_body_transform().affine_inverse() * channels.left_hand_position
-	_assert_near3(local_hand, Vector3(-0.8, 1.25, 0), 0.05, "Balancing still wins the hands")
+	assert_vector3_near(local_hand, Vector3(-0.8, 1.25, 0), 0.05, "Balancing still wins the hands")
 	await tap(&"layers_toggle_balancing")
 	await step_physics(90)
 	local_hand = animator.get_body_transform().affine_inverse() * channels.left_hand_position
-	_assert_near3(local_hand, Vector3(-0.3, 0.7, -0.45), 0.05, "Pose B's hands show through")
+	assert_vector3_near(local_hand, Vector3(-0.3, 0.7, -0.45), 0.05, "Pose B's hands show through")
 	assert_gt(absf(mannequin.rotation.y), 0.1, "the mannequin turned meanwhile")
 	assert_no_engine_errors()
 
@@ -72,8 +72,3 @@ func test_tours_use_known_steps_and_registered_actions() -> void:
 			if step.has("shot"):
 				shots += 1
 		assert_gt(shots, 0, "%s takes pictures" % path)
-
-
-func _assert_near3(actual: Vector3, expected: Vector3, tolerance: float, message := "") -> void:
-	var detail := "%s ≈ %s (distance %s)" % [actual, expected, actual.distance_to(expected)]
-	assert_true(actual.distance_to(expected) <= tolerance, "%s %s" % [message, detail])
