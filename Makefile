@@ -17,7 +17,7 @@ GD_DIRS := addons/ultraversal scenes states drivers tests tutorials tools
 GD_FILES = $(shell find $(GD_DIRS) -name '*.gd' 2>/dev/null | sort)
 export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
 
-.PHONY: help setup godot test format format-check lint unit play bench shots clean
+.PHONY: help setup godot test format format-check lint unit play bench shots replay-check clean
 
 help:
 	@sed -n '2,5p' Makefile | sed 's/^# *//'
@@ -91,6 +91,12 @@ shots: setup
 			-- --scene=res://$$scene --out=out --pictures >out/shots.log 2>&1; status=$$?; \
 		grep -E '^tour|ERROR' out/shots.log; [ $$status = 0 ] || exit $$status; \
 	done
+
+# A replay file's summary, or a one-line error and a non-zero exit for a bad one.
+replay-check: setup
+	@[ -n "$(FILE)" ] || { echo "usage: make replay-check FILE=path/to/run.uvreplay"; exit 2; }
+	@$(GODOT_SH) --headless --path . -s res://tools/replay_check.gd -- "$(abspath $(FILE))" 2>&1 \
+		| grep -Ev '^(Godot Engine|$$)'; exit $${PIPESTATUS[0]}
 
 clean:
 	rm -rf .godot .gd-tools out addons/gd-tools-test addons/gd-tools-coverage addons/gd-tools-editor

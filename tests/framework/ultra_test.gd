@@ -73,6 +73,65 @@ func after_each() -> void:
 		_errors = null
 
 
+#region GUT-named assertions, typed
+# GdToolsTest declares these with untyped parameters, and Godot 4.6 then flags any Variant
+# argument (a Dictionary element, a Callable's result) as an unsafe call. Declaring the same
+# names with explicit Variant parameters keeps the suites strict and readable.
+
+
+## Asserts [param actual] == [param expected].
+func assert_eq(actual: Variant, expected: Variant, message: String = "") -> void:
+	@warning_ignore("unsafe_call_argument")
+	super(actual, expected, message)
+
+
+## Asserts [param actual] != [param expected].
+func assert_ne(actual: Variant, expected: Variant, message: String = "") -> void:
+	@warning_ignore("unsafe_call_argument")
+	super(actual, expected, message)
+
+
+## Asserts |[param actual] − [param expected]| ≤ [param max_delta].
+func assert_almost_eq(
+	actual: Variant, expected: Variant, max_delta: Variant, message: String = ""
+) -> void:
+	@warning_ignore("unsafe_call_argument")
+	super(actual, expected, max_delta, message)
+
+
+## Asserts [param actual] > [param expected].
+func assert_gt(actual: Variant, expected: Variant, message: String = "") -> void:
+	@warning_ignore("unsafe_call_argument")
+	super(actual, expected, message)
+
+
+## Asserts [param actual] < [param expected].
+func assert_lt(actual: Variant, expected: Variant, message: String = "") -> void:
+	@warning_ignore("unsafe_call_argument")
+	super(actual, expected, message)
+
+
+## Asserts [param value] is null.
+func assert_null(value: Variant, message: String = "") -> void:
+	@warning_ignore("unsafe_call_argument")
+	super(value, message)
+
+
+## Asserts [param value] is not null.
+func assert_not_null(value: Variant, message: String = "") -> void:
+	@warning_ignore("unsafe_call_argument")
+	super(value, message)
+
+
+## Asserts [param container] has [param element].
+func assert_has(container: Variant, element: Variant, message: String = "") -> void:
+	@warning_ignore("unsafe_call_argument")
+	super(container, element, message)
+
+
+#endregion
+
+
 #region Near-equality
 ## Asserts [param actual] is within [param tolerance] of [param expected] (distance).
 func assert_vector3_near(
@@ -116,9 +175,11 @@ func assert_transform_near(
 
 
 ## The angle in radians of the rotation taking [param a] to [param b] (0 for q and −q).
+## [br]Measured with atan2 on the difference rotation: acos of a dot product loses small angles
+## to 32-bit rounding (an error of about 0.02°).
 static func rotation_between(a: Quaternion, b: Quaternion) -> float:
-	var d := absf(a.normalized().dot(b.normalized()))
-	return 2.0 * acos(clampf(d, -1.0, 1.0))
+	var d := a.normalized().inverse() * b.normalized()
+	return 2.0 * atan2(Vector3(d.x, d.y, d.z).length(), absf(d.w))
 
 
 #endregion

@@ -22,6 +22,8 @@ const ROTATION_TOLERANCE_DEGREES := 0.01
 ## Bytes per encoded bone: 4 × int16 rotation + 3 × float32 position.
 const BONE_BYTES := 20
 const _MODEL_FIXED_BYTES := 4 * 3 + 4 * 12 + 4 + 2
+## Largest frame record a file may declare, in bytes.
+const MAX_RECORD_BYTES := 1 + _MODEL_FIXED_BYTES + MAX_BONES * BONE_BYTES + 4 + MAX_DEBUG_BYTES
 const _Q := 32767.0
 
 ## Whether the frame carries model data.
