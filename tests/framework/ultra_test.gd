@@ -25,14 +25,14 @@ var _errors: UltraErrorCapture
 var _clock: FrameClock
 
 
-## Emits [signal frame_done] at the very end of every physics frame: after every node, and after
-## the StateMachine applied the frame's queued switches.
+## Emits [signal frame_done] at the very end of every physics frame: after every node, after
+## the StateMachine applied the frame's queued switches and after a replay recorder took it.
 class FrameClock:
 	extends Node
 	signal frame_done
 
 	func _ready() -> void:
-		process_physics_priority = (1 << 30) + 1
+		process_physics_priority = (1 << 31) - 1
 		process_mode = PROCESS_MODE_ALWAYS
 
 	func _physics_process(_delta: float) -> void:

@@ -1,0 +1,164 @@
+@icon("res://addons/ultraversal/icons/replay.svg")
+class_name UltraReplayRecorder
+extends Node
+## Records an entity every physics frame into a ring buffer — the debug replay — and saves it.
+##
+## Add it to a scene, point [member entity] at the body (and [member skeleton] at its model's
+## skeleton for playback). From the start of the game it keeps the last [member capacity] frames
+## (30 s at 60 Hz); [code]debug_replay_save[/code] (F6) writes them to
+## [member replay_directory]. Each frame is taken at the very end of the physics frame, after
+## every state and ability ran and the StateMachine applied its queued switch.
+## [br][br]Debug data comes from what the entity offers, duck-typed: the StateMachine's state and
+## abilities, [code]velocity[/code], [code]look_angle[/code], [code]movement[/code],
+## [code]body_y_rotation[/code], [code]get_frame_casts()[/code] (objects with
+## [code]to_plain()[/code]), and the active state's [code]get_debug_text()[/code].
+
+## Emitted after each recorded frame.
+signal frame_recorded(frame: UltraReplayFrame)
+## Emitted after the replay was saved.
+signal replay_saved(path: String)
+
+## Physics priority: after every node and after the StateMachine's queued switches.
+const PHYSICS_PRIORITY := (1 << 30) + 10
+
+## The body recorded.
+@export var entity: Node3D
+## The model's skeleton whose poses are recorded for playback (optional).
+@export var skeleton: Skeleton3D
+## The camera recorded for the POV playback camera (default: the viewport's camera).
+@export var camera: Camera3D
+## Frames kept: the last 1800 are 30 s at 60 Hz. 0 keeps everything (memory grows).
+@export_range(0, 36000, 1, "or_greater") var capacity := 1800:
+	set(value):
+		capacity = value
+		replay.capacity = value
+## Whether frames are being recorded.
+@export var recording := true
+## Whether debug data (state, input, casts, errors) is recorded besides the model data.
+@export var record_debug := true
+## Where [method save_replay] writes files.
+@export var replay_directory := "user://replays"
+
+## The frames recorded (a ring buffer of [member capacity] frames).
+var replay := UltraReplay.new()
+
+var _latest_poses: Array[Transform3D] = []
+var _server: UltraComponent.StateMachineScript
+var _errors: UltraErrorLog
+var _actions: Array[StringName] = []
+
+
+func _ready() -> void:
+	process_physics_priority = PHYSICS_PRIORITY
+	replay.capacity = capacity
+	replay.frame_rate = Engine.physics_ticks_per_second
+	_server = get_node_or_null(^"/root/StateMachine") as UltraComponent.StateMachineScript
+	_errors = UltraErrorLog.install()
+	for action in InputMap.get_actions():
+		if not String(action).begins_with("ui_"):
+			_actions.append(action)
+	if skeleton != null:
+		for i in skeleton.get_bone_count():
+			replay.bone_names.append(skeleton.get_bone_name(i))
+		skeleton.skeleton_updated.connect(_on_skeleton_updated)
+		_on_skeleton_updated()
+
+
+func _physics_process(_delta: float) -> void:
+	if recording and is_instance_valid(entity):
+		record_frame()
+
+
+func _unhandled_input(event: InputEvent) -> void:
+	if event.is_action_pressed(UltraInputActions.DEBUG_REPLAY_SAVE):
+		save_replay()
+
+
+## Records one frame now (called every physics frame while [member recording]).
+func record_frame() -> UltraReplayFrame:
+	var frame := UltraReplayFrame.new()
+	frame.position = entity.global_position
+	if skeleton != null:
+		frame.has_model = true
+		frame.bone_poses = _latest_poses.duplicate()
+	var view := camera if camera != null else get_viewport().get_camera_3d()
+	if view != null:
+		frame.camera_transform = view.global_transform
+		frame.camera_fov = view.fov
+	if record_debug:
+		frame.player = _player_data()
+		frame.game = _game_data()
+	replay.push_frame(frame)
+	frame_recorded.emit(frame)
+	return frame
+
+
+## Writes the recorded frames to [param path] (default: a timestamped file in
+## [member replay_directory]); returns the path, or "" on failure (an error is logged).
+func save_replay(path: String = "") -> String:
+	if path.is_empty():
+		var stamp := Time.get_datetime_string_from_system(false, true).replace(":", "-")
+		path = replay_directory.path_join("replay_%s.%s" % [stamp, UltraReplayFile.EXTENSION])
+	var snapshot := replay.snapshot()
+	snapshot.metadata = {
+		"scene": str(get_tree().current_scene.scene_file_path) if get_tree().current_scene else "",
+		"entity": String(entity.name) if entity != null else "",
+		"saved": Time.get_datetime_string_from_system(),
+	}
+	var error := UltraReplayFile.save(snapshot, path)
+	if error != OK:
+		push_error("[ultraversal] saving the replay to %s failed: %s" % [path, error_string(error)])
+		return ""
+	replay_saved.emit(path)
+	return path
+
+
+func _player_data() -> Dictionary:
+	var data := {"position": UltraReplayFrame.plain(entity.global_position)}
+	var body := entity as CharacterBody3D
+	if body != null:
+		data["velocity"] = UltraReplayFrame.plain(body.velocity)
+		data["on_floor"] = body.is_on_floor()
+	for property: String in ["look_angle", "movement", "body_y_rotation"]:
+		if property in entity:
+			data[property] = UltraReplayFrame.plain(entity.get(property))
+	if _server != null and _server.has_entity(entity):
+		var state := _server.get_current_state(entity)
+		data[UltraTimelineModel.STATE_KEY] = "" if state == null else String(state.name)
+		var abilities: Array[String] = []
+		for ability in _server.get_enabled_abilities(entity):
+			abilities.append(String(ability.name))
+		data[UltraTimelineModel.ABILITIES_KEY] = abilities
+		var last := _server.get_last_switch(entity)
+		data["switch_initiator"] = "" if last == null else last.initiator_name()
+		if state != null and state.has_method("get_debug_text"):
+			data["state_text"] = UltraReplayFrame.plain(state.call("get_debug_text"))
+	if entity.has_method("get_frame_casts"):
+		var casts: Array = []
+		for cast: Variant in entity.call("get_frame_casts") as Array:
+			if cast is Object and (cast as Object).has_method("to_plain"):
+				casts.append((cast as Object).call("to_plain"))
+		data["casts"] = casts
+	return data
+
+
+func _game_data() -> Dictionary:
+	var held: Array[String] = []
+	for action in _actions:
+		if Input.is_action_pressed(action):
+			held.append(String(action))
+	return {
+		"fps": Engine.get_frames_per_second(),
+		"physics_frame": Engine.get_physics_frames(),
+		"ticks_usec": Time.get_ticks_usec(),
+		UltraTimelineModel.ACTIONS_KEY: held,
+		UltraTimelineModel.ERRORS_KEY: Array(_errors.drain()),
+	}
+
+
+func _on_skeleton_updated() -> void:
+	var count := skeleton.get_bone_count()
+	if _latest_poses.size() != count:
+		_latest_poses.resize(count)
+	for i in count:
+		_latest_poses[i] = skeleton.get_bone_pose(i)

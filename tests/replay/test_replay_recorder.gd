@@ -1,0 +1,94 @@
+extends UltraTest
+## UltraReplayRecorder on tutorial 01's capsule: what a frame holds, the ring bound, saving.
+
+const SCENE := "res://tutorials/01_state_machine/state_machine_tutorial.tscn"
+
+var level: Node3D
+var recorder: UltraReplayRecorder
+
+
+func before_each() -> void:
+	super()
+	level = add_scene(SCENE) as Node3D
+	recorder = UltraReplayRecorder.new()
+	recorder.entity = level.get_node("%Capsule") as Node3D
+	recorder.replay_directory = "user://test_recorder"
+	level.add_child(recorder)
+
+
+func after_each() -> void:
+	var files := (
+		DirAccess.get_files_at("user://test_recorder")
+		if DirAccess.dir_exists_absolute("user://test_recorder")
+		else PackedStringArray()
+	)
+	for file in files:
+		DirAccess.remove_absolute("user://test_recorder".path_join(file))
+	super()
+
+
+func test_every_physics_frame_is_recorded_after_the_frames_logic() -> void:
+	var before := recorder.replay.frame_count()
+	await step_physics(10)
+	assert_eq(recorder.replay.frame_count() - before, 10)
+	hold(&"move_forward")
+	await step_physics(3)
+	var last := recorder.replay.get_frame(recorder.replay.frame_count() - 1)
+	assert_eq(last.player["state"], "Moving", "the switch of that frame is already in it")
+	assert_has(last.game["actions"], "move_forward")
+	assert_has(last.player["abilities"], "Jump")
+	assert_eq(last.player["switch_initiator"], "Idling")
+	var position: Array = last.player["position"]
+	var capsule := recorder.entity
+	assert_almost_eq(position[2] as float, capsule.global_position.z, 1e-5)
+	assert_eq(last.position, capsule.global_position)
+
+
+func test_the_ring_buffer_keeps_only_the_last_frames() -> void:
+	recorder.capacity = 12
+	await step_physics(40)
+	assert_eq(recorder.replay.frame_count(), 12)
+	var first := recorder.replay.get_frame(0).game["physics_frame"] as int
+	var last := recorder.replay.get_frame(11).game["physics_frame"] as int
+	assert_eq(last - first, 11, "consecutive, newest kept")
+
+
+func test_pausing_recording_stops_frames() -> void:
+	await step_physics(5)
+	recorder.recording = false
+	var paused_at := recorder.replay.frame_count()
+	await step_physics(5)
+	assert_eq(recorder.replay.frame_count(), paused_at)
+	recorder.recording = true
+	await step_physics(2)
+	assert_eq(recorder.replay.frame_count(), paused_at + 2)
+
+
+func test_errors_logged_during_a_frame_land_in_that_frame() -> void:
+	await step_physics(2)
+	UltraErrorLog.install()._log_error(
+		"f", "res://x.gd", 3, "", "vault refused", false, Logger.ERROR_TYPE_ERROR, []
+	)
+	await step_physics(1)
+	var last := recorder.replay.get_frame(recorder.replay.frame_count() - 1)
+	var errors: Array = last.game["errors"]
+	assert_eq(errors.size(), 1)
+	assert_true(str(errors[0]).begins_with("vault refused"))
+	await step_physics(1)
+	last = recorder.replay.get_frame(recorder.replay.frame_count() - 1)
+	assert_eq((last.game["errors"] as Array).size(), 0, "only in the frame it happened")
+
+
+func test_saving_writes_a_file_that_loads_back() -> void:
+	hold(&"move_forward")
+	await step_physics(20)
+	var recorded := recorder.replay.frame_count()
+	var path := recorder.save_replay()
+	assert_true(path.ends_with(".uvreplay"), path)
+	var result := UltraReplayFile.load_file(path)
+	assert_eq(result.error, "")
+	assert_eq(result.replay.frame_count(), recorded)
+	assert_eq(result.replay.metadata["entity"], "Capsule")
+	var model := UltraTimelineModel.from_replay(result.replay)
+	assert_eq(model.state_spans[0].label, "Idling")
+	assert_eq(model.state_spans[1].label, "Moving")
