@@ -24,7 +24,7 @@ help:
 
 ## Set-up -------------------------------------------------------------------
 $(VENV)/.installed: requirements.txt
-	$(PYTHON) -m venv $(VENV)
+	[ -x $(VENV)/bin/pip ] || $(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install --quiet --disable-pip-version-check -r requirements.txt
 	touch $@
 

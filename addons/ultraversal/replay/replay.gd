@@ -4,7 +4,9 @@ extends RefCounted
 ##
 ## With a capacity (the debug replay's ring buffer: 1800 frames, 30 s at 60 Hz) pushing a frame
 ## past it drops the oldest, so memory stays bounded however long the game runs. Frames are kept
-## as they were recorded (exact); [UltraReplayFile] writes and reads them.
+## as they were recorded (exact); [UltraReplayFile] writes and reads them. A loaded replay keeps
+## its frames encoded and decodes one when it is asked for ([method get_frame]), so a 30-minute
+## file loads in a fraction of a second and any frame is a seek away.
 
 ## Frames per second the replay was recorded at.
 var frame_rate := 60.0
@@ -19,8 +21,12 @@ var capacity := 0:
 		_trim()
 ## Frames dropped from the front by the capacity so far.
 var dropped_frames := 0
+## The last decoding problem of [method get_frame] ("" when none).
+var last_error := ""
 
-var _frames: Array[UltraReplayFrame] = []
+## Frames oldest-first in ring order: [UltraReplayFrame]s, or encoded records (PackedByteArray)
+## decoded on demand.
+var _frames: Array = []
 ## Ring storage start (index of the oldest frame in [member _frames]) when bounded and full.
 var _start := 0
 
@@ -37,6 +43,15 @@ func duration() -> float:
 
 ## Appends [param frame]; with a capacity, drops the oldest frame when full.
 func push_frame(frame: UltraReplayFrame) -> void:
+	_push(frame)
+
+
+## Appends an encoded frame record (decoded when read); used by [UltraReplayFile].
+func push_record(record: PackedByteArray) -> void:
+	_push(record)
+
+
+func _push(frame: Variant) -> void:
 	if capacity > 0 and _frames.size() >= capacity:
 		_frames[_start] = frame
 		_start = (_start + 1) % capacity
@@ -45,20 +60,41 @@ func push_frame(frame: UltraReplayFrame) -> void:
 	_frames.append(frame)
 
 
-## The frame at [param index] (0: the oldest held), or [code]null[/code] out of range.
+## The frame at [param index] (0: the oldest held), or [code]null[/code] out of range or when an
+## encoded frame does not decode (then [member last_error] says why).
 func get_frame(index: int) -> UltraReplayFrame:
 	if index < 0 or index >= _frames.size():
 		return null
-	return _frames[(_start + index) % _frames.size()]
+	var slot := (_start + index) % _frames.size()
+	var entry: Variant = _frames[slot]
+	if entry is UltraReplayFrame:
+		return entry as UltraReplayFrame
+	var error: Array[String] = []
+	var frame := UltraReplayFrame.decode(entry as PackedByteArray, error)
+	if frame == null:
+		last_error = "frame %d: %s" % [index, error[0] if not error.is_empty() else "invalid"]
+	return frame
 
 
-## Every frame, oldest first (a new array; the frames are shared).
+## Every frame, oldest first, decoded (a new array; the frames are shared). Frames that do not
+## decode are left out.
 func frames() -> Array[UltraReplayFrame]:
 	var ordered: Array[UltraReplayFrame] = []
-	ordered.resize(_frames.size())
 	for i in _frames.size():
-		ordered[i] = get_frame(i)
+		var frame := get_frame(i)
+		if frame != null:
+			ordered.append(frame)
 	return ordered
+
+
+## The encoded record of the frame at [param index] (what a file holds).
+func get_record(index: int) -> PackedByteArray:
+	if index < 0 or index >= _frames.size():
+		return PackedByteArray()
+	var entry: Variant = _frames[(_start + index) % _frames.size()]
+	if entry is PackedByteArray:
+		return entry as PackedByteArray
+	return (entry as UltraReplayFrame).encode()
 
 
 ## Forgets every frame (keeps the rate, bone names and capacity).
@@ -74,17 +110,25 @@ func snapshot() -> UltraReplay:
 	copy.frame_rate = frame_rate
 	copy.bone_names = bone_names.duplicate()
 	copy.metadata = metadata.duplicate(true)
-	copy._frames = frames()
+	copy._frames = _ordered_entries()
 	return copy
 
 
 func _trim() -> void:
 	if capacity == 0 or _frames.size() <= capacity:
-		if capacity > 0 and _start != 0:
-			_frames = frames()
+		if _start != 0:
+			_frames = _ordered_entries()
 			_start = 0
 		return
-	var ordered := frames()
+	var ordered := _ordered_entries()
 	dropped_frames += ordered.size() - capacity
 	_frames = ordered.slice(ordered.size() - capacity)
 	_start = 0
+
+
+func _ordered_entries() -> Array:
+	var ordered: Array = []
+	ordered.resize(_frames.size())
+	for i in _frames.size():
+		ordered[i] = _frames[(_start + i) % _frames.size()]
+	return ordered

@@ -19,7 +19,8 @@ extends RefCounted
 ## [/codeblock]
 ## Reading never decodes objects and never trusts a length: every declared size is checked
 ## against what the file holds, so a truncated, corrupt, foreign or future file is refused with a
-## message and nothing else changes.
+## message and nothing else changes. Loading checks every frame's structure and keeps the frames
+## encoded; a frame's values are decoded (and checked) when it is read.
 
 ## The first bytes of a replay (after decompression).
 const MAGIC := "ULTRAVRP"
@@ -74,7 +75,7 @@ static func save(replay: UltraReplay, path: String) -> Error:
 	file.store_buffer(header_bytes)
 	file.store_32(replay.frame_count())
 	for i in replay.frame_count():
-		var record := replay.get_frame(i).encode()
+		var record := replay.get_record(i)
 		file.store_32(record.size())
 		file.store_buffer(record)
 	file.store_buffer(END_MAGIC.to_ascii_buffer())
@@ -194,20 +195,21 @@ static func _read(file: FileAccess, replay: UltraReplay) -> String:
 	var count := file.get_32()
 	if count > MAX_FRAMES:
 		return "declares %d frames (at most %d)" % [count, MAX_FRAMES]
-	var error: Array[String] = []
+	var bones := replay.bone_names.size()
 	for i in count:
 		var record_size := _read_length(file, UltraReplayFrame.MAX_RECORD_BYTES)
 		if record_size < 0:
 			return "truncated or corrupt at frame %d of %d" % [i, count]
-		var frame := UltraReplayFrame.decode(file.get_buffer(record_size), error)
-		if frame == null:
-			return "frame %d: %s" % [i, error[0] if not error.is_empty() else "invalid"]
-		if frame.has_model and frame.bone_poses.size() != replay.bone_names.size():
-			return (
-				"frame %d has %d bones, the header names %d"
-				% [i, frame.bone_poses.size(), replay.bone_names.size()]
-			)
-		replay.push_frame(frame)
+		var record := file.get_buffer(record_size)
+		var problem := UltraReplayFrame.check_structure(record, bones)
+		if not problem.is_empty():
+			return "frame %d: %s" % [i, problem]
+		replay.push_record(record)
+	# The structure of every frame is checked; the values of the first and last are decoded too,
+	# so a file written by something else is caught here rather than on the first seek.
+	for index: int in [0, count - 1]:
+		if count > 0 and replay.get_frame(index) == null:
+			return replay.last_error
 	if file.get_length() - file.get_position() != END_MAGIC.length():
 		return "trailing or missing data after the frames"
 	if file.get_buffer(END_MAGIC.length()).get_string_from_ascii() != END_MAGIC:

@@ -137,6 +137,39 @@ static func decode(bytes: PackedByteArray, error: Array[String] = []) -> UltraRe
 	return frame
 
 
+## Checks a frame record's structure without decoding it — flags, declared bone count and debug
+## length against the record's size — cheap enough for every frame of a long file. Returns ""
+## when sound, else why not. [method decode] checks the values too.
+static func check_structure(bytes: PackedByteArray, expected_bones: int = -1) -> String:
+	if bytes.is_empty():
+		return "empty frame record"
+	var flags := bytes.decode_u8(0)
+	if flags & ~(HAS_MODEL | HAS_DEBUG) != 0:
+		return "unknown frame flags %d" % flags
+	var at := 1
+	if flags & HAS_MODEL:
+		if bytes.size() < at + _MODEL_FIXED_BYTES:
+			return "frame truncated in its model data"
+		var count := bytes.decode_u16(at + 64)
+		if count > MAX_BONES:
+			return "frame declares %d bones (at most %d)" % [count, MAX_BONES]
+		if expected_bones >= 0 and count != expected_bones:
+			return "frame has %d bones, the header names %d" % [count, expected_bones]
+		at += _MODEL_FIXED_BYTES + count * BONE_BYTES
+		if bytes.size() < at:
+			return "frame truncated in its bones"
+	if flags & HAS_DEBUG:
+		if bytes.size() < at + 4:
+			return "frame truncated before its debug data"
+		var length := bytes.decode_u32(at)
+		if length > MAX_DEBUG_BYTES or bytes.size() < at + 4 + length:
+			return "frame debug data length %d is out of range" % length
+		at += 4 + length
+	if at != bytes.size():
+		return "frame has %d trailing bytes" % (bytes.size() - at)
+	return ""
+
+
 ## [param value] as plain data: vectors and transforms become arrays of numbers, string names
 ## strings; arrays and dictionaries are converted item by item; anything else becomes its text.
 static func plain(value: Variant) -> Variant:

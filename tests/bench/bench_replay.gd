@@ -1,0 +1,56 @@
+extends SceneTree
+## Replay benchmarks: recording cost per frame, bytes per frame on disk, load and seek times of a
+## 30-minute replay. Prints BENCH lines; run with `make bench`.
+
+const MINUTES := 30
+const BONES := 18
+const PATH := "user://bench_replay.uvreplay"
+
+
+func _init() -> void:
+	_run.call_deferred()
+
+
+func _run() -> void:
+	var frames := MINUTES * 60 * 60
+	var rng := RandomNumberGenerator.new()
+	rng.seed = 1
+	# A walking-like pose stream: every bone rotates a little each frame.
+	var poses: Array[Transform3D] = []
+	for i in BONES:
+		poses.append(Transform3D(Basis.IDENTITY, Vector3(0, 0.1 * i, 0)))
+	var replay := UltraReplay.new()
+	replay.frame_rate = 60.0
+	for i in BONES:
+		replay.bone_names.append("Bone%d" % i)
+	var model_bytes := 0
+	var debug_bytes := 0
+	var t0 := Time.get_ticks_usec()
+	for f in frames:
+		var frame := UltraReplayFrame.new()
+		frame.has_model = true
+		frame.position = Vector3(f * 0.05, 0, 0)
+		for i in BONES:
+			poses[i].basis = Basis(Vector3.RIGHT, sin(f * 0.1 + i) * 0.6)
+		frame.bone_poses = poses.duplicate()
+		replay.push_frame(frame)
+	var record_us := float(Time.get_ticks_usec() - t0) / frames
+	print("BENCH replay_record_model_frame %.2f us" % record_us)
+	UltraReplayFile.save(replay, PATH)
+	model_bytes = FileAccess.get_file_as_bytes(PATH).size()
+	print("BENCH replay_disk_bytes_per_frame_model %.1f bytes" % (float(model_bytes) / frames))
+	var t1 := Time.get_ticks_usec()
+	var loaded := UltraReplayFile.load_file(PATH)
+	var load_s := float(Time.get_ticks_usec() - t1) / 1e6
+	print("BENCH replay_load_30min %.3f s" % load_s)
+	var worst_seek := 0
+	for n in 200:
+		var index := rng.randi_range(0, frames - 1)
+		var t2 := Time.get_ticks_usec()
+		var frame := loaded.replay.get_frame(index)
+		worst_seek = maxi(worst_seek, Time.get_ticks_usec() - t2)
+		if frame == null or frame.bone_poses.size() != BONES:
+			print("# seek returned a bad frame at %d" % index)
+	print("BENCH replay_seek_worst_30min %.3f ms" % (worst_seek / 1000.0))
+	DirAccess.remove_absolute(PATH)
+	quit(0)
