@@ -53,16 +53,18 @@ func add_ceiling(
 
 ## A minimal [UltraPlayer] (a capsule, origin at the feet) at [param at], with the states in
 ## [param states] (the first one starts) added before it enters the tree.
-func add_player(at: Vector3, states: Array[UltraState] = []) -> UltraPlayer:
-	var player := make_player(states)
+func add_player(
+	at: Vector3, states: Array[UltraState] = [], with_capsule: bool = true
+) -> UltraPlayer:
+	var player := make_player(states, with_capsule)
 	player.position = at
 	add_child(player)
 	return player
 
 
-## A minimal [UltraPlayer] not yet in the tree: a capsule on the player layer colliding with the
-## world, and [param states] as children.
-static func make_player(states: Array[UltraState] = []) -> UltraPlayer:
+## A minimal [UltraPlayer] not yet in the tree: a capsule (unless [param with_capsule] is false)
+## on the player layer colliding with the world, and [param states] as children.
+static func make_player(states: Array[UltraState] = [], with_capsule: bool = true) -> UltraPlayer:
 	var player := UltraPlayer.new()
 	player.name = "Player"
 	player.collision_layer = 2
@@ -74,7 +76,10 @@ static func make_player(states: Array[UltraState] = []) -> UltraPlayer:
 	collision.name = "Capsule"
 	collision.shape = capsule
 	collision.position = Vector3.UP * PLAYER_HEIGHT * 0.5
-	player.add_child(collision)
+	if with_capsule:
+		player.add_child(collision)
+	else:
+		collision.free()
 	for state in states:
 		player.add_child(state, true)
 	return player
