@@ -1,0 +1,197 @@
+@tool
+extends Node3D
+## The test course: every kind of ground the parkour states must handle, side by side in lanes
+## that run forward (−Z) from a start line at z = 0.
+##
+## Built in code when the scene enters the tree (also in the editor, where the blocks are not
+## saved: the script is the source). Each feature has a spawn point, a [Marker3D] under
+## [code]Spawns[/code] named after it, standing on the ground just before it, and a label.
+## [codeblock]
+## x   −15  −12   −9   −6   −3    0    3     6     9      12      16   20   24
+##     10°  20°  35°  50°  steps open stairs beam rubble ceiling drop1 drop3 drop6
+## [/codeblock]
+## Everything is on the [code]world[/code] physics layer (layer 1).
+
+## The slopes' angles, in degrees.
+const SLOPE_ANGLES: Array[float] = [10.0, 20.0, 35.0, 50.0]
+## The single steps' heights, in metres.
+const STEP_HEIGHTS: Array[float] = [0.1, 0.2, 0.3]
+## The drop platforms' heights, in metres.
+const DROP_HEIGHTS: Array[float] = [1.0, 3.0, 6.0]
+## The low passage's clearance, in metres.
+const CEILING_CLEARANCE := 1.2
+## The beam's width and the height of its top, in metres.
+const BEAM_WIDTH := 0.15
+const BEAM_HEIGHT := 0.6
+## Where the features start along −Z.
+const FEATURE_Z := -3.0
+
+## The seed of the rubble's layout (the same rubble on every run).
+@export var rubble_seed := 7:
+	set(value):
+		rubble_seed = value
+		if is_inside_tree():
+			rebuild()
+
+var _geometry: Node3D
+var _spawns: Node3D
+
+
+func _ready() -> void:
+	rebuild()
+
+
+## Throws the generated blocks away and builds the course again.
+func rebuild() -> void:
+	for node: Node in [_geometry, _spawns]:
+		if node != null and is_instance_valid(node):
+			remove_child(node)
+			node.queue_free()
+	_geometry = Node3D.new()
+	_geometry.name = "Geometry"
+	add_child(_geometry)
+	_spawns = Node3D.new()
+	_spawns.name = "Spawns"
+	add_child(_spawns)
+	UltraLevelGeometry.flat_floor(_geometry, Vector2(80.0, 80.0))
+	_add_spawn("Start", Vector3.ZERO)
+	_build_slopes()
+	_build_steps()
+	_build_stairs()
+	_build_beam()
+	_build_rubble()
+	_build_ceiling()
+	_build_drops()
+
+
+## The spawn point [param feature] (for example [code]"Slope20"[/code], [code]"Drop3"[/code]).
+func spawn_point(feature: String) -> Vector3:
+	var marker := get_node_or_null(NodePath("Spawns/" + feature)) as Marker3D
+	return Vector3.ZERO if marker == null else marker.global_position
+
+
+## Every spawn point's name.
+func spawn_names() -> PackedStringArray:
+	var names := PackedStringArray()
+	if _spawns != null:
+		for child in _spawns.get_children():
+			names.append(String(child.name))
+	return names
+
+
+func _build_slopes() -> void:
+	for i in SLOPE_ANGLES.size():
+		var angle := SLOPE_ANGLES[i]
+		var x := -15.0 + 3.0 * i
+		UltraLevelGeometry.slope(_geometry, angle, Vector3(x, 0.0, FEATURE_Z), 7.0, 2.5)
+		_add_feature("Slope%d" % roundi(angle), "%d°" % roundi(angle), Vector3(x, 0.0, -1.0))
+
+
+func _build_steps() -> void:
+	for i in STEP_HEIGHTS.size():
+		var height := STEP_HEIGHTS[i]
+		var z := FEATURE_Z - 0.5 - 3.0 * i
+		UltraLevelGeometry.step(_geometry, height, Vector3(-3.0, 0.0, z), Vector2(2.0, 1.0))
+		var label := "Step%dcm" % roundi(height * 100.0)
+		_add_feature(label, "%d cm" % roundi(height * 100.0), Vector3(-3.0, 0.0, z + 1.5))
+
+
+func _build_stairs() -> void:
+	var count := 8
+	var rise := 0.18
+	var run := 0.3
+	UltraLevelGeometry.staircase(_geometry, Vector3(3.0, 0.0, FEATURE_Z), count, rise, run, 2.0)
+	var top := rise * count
+	var landing_z := FEATURE_Z - run * count - 1.5
+	UltraLevelGeometry.step(_geometry, top, Vector3(3.0, 0.0, landing_z), Vector2(2.0, 3.0))
+	_add_feature("Staircase", "stairs", Vector3(3.0, 0.0, -1.0))
+
+
+func _build_beam() -> void:
+	var length := 8.0
+	var center := Vector3(6.0, BEAM_HEIGHT - BEAM_WIDTH * 0.5, FEATURE_Z - length * 0.5)
+	(
+		UltraLevelGeometry
+		. box(
+			_geometry,
+			Vector3(BEAM_WIDTH, BEAM_WIDTH, length),
+			Transform3D(Basis.IDENTITY, center),
+			Color(0.7, 0.6, 0.35),
+			"Beam",
+		)
+	)
+	for z: float in [FEATURE_Z - 0.5, FEATURE_Z - length + 0.5]:
+		var post_height := BEAM_HEIGHT - BEAM_WIDTH
+		UltraLevelGeometry.step(_geometry, post_height, Vector3(6.0, 0.0, z), Vector2(0.1, 0.1))
+	UltraLevelGeometry.step(_geometry, BEAM_HEIGHT, Vector3(6.0, 0.0, FEATURE_Z + 0.5))
+	_add_feature("Beam", "beam", Vector3(6.0, BEAM_HEIGHT, FEATURE_Z + 0.5))
+
+
+func _build_rubble() -> void:
+	var random := RandomNumberGenerator.new()
+	random.seed = rubble_seed
+	var rubble := Node3D.new()
+	rubble.name = "Rubble"
+	_geometry.add_child(rubble)
+	for i in 40:
+		var size := Vector3(
+			random.randf_range(0.2, 0.6),
+			random.randf_range(0.05, 0.25),
+			random.randf_range(0.2, 0.6)
+		)
+		var at := Vector3(
+			9.0 + random.randf_range(-1.2, 1.2),
+			size.y * 0.3,
+			FEATURE_Z - random.randf_range(0.0, 6.0)
+		)
+		var basis := Basis.from_euler(
+			Vector3(
+				random.randf_range(-0.2, 0.2),
+				random.randf_range(-PI, PI),
+				random.randf_range(-0.2, 0.2)
+			)
+		)
+		UltraLevelGeometry.box(
+			rubble, size, Transform3D(basis, at), Color(0.5, 0.47, 0.42), "Stone%d" % i
+		)
+	_add_feature("Rubble", "rubble", Vector3(9.0, 0.0, -1.0))
+
+
+func _build_ceiling() -> void:
+	var length := 6.0
+	var base := Vector3(12.0, 0.0, FEATURE_Z - length * 0.5)
+	UltraLevelGeometry.ceiling(_geometry, CEILING_CLEARANCE, base, Vector2(3.0, length))
+	for side: float in [-1.75, 1.75]:
+		var wall_size := Vector2(0.5, length)
+		UltraLevelGeometry.step(
+			_geometry, CEILING_CLEARANCE, base + Vector3(side, 0.0, 0.0), wall_size
+		)
+	_add_feature("LowCeiling", "1.2 m", Vector3(12.0, 0.0, -1.0))
+
+
+func _build_drops() -> void:
+	for i in DROP_HEIGHTS.size():
+		var height := DROP_HEIGHTS[i]
+		var x := 16.0 + 4.0 * i
+		var base := Vector3(x, 0.0, FEATURE_Z - 1.5)
+		var tower := UltraLevelGeometry.step(_geometry, height, base, Vector2(3.0, 3.0))
+		tower.name = "Drop%dm" % roundi(height)
+		_add_feature("Drop%d" % roundi(height), "%d m" % roundi(height), base + Vector3.UP * height)
+
+
+func _add_feature(feature: String, text: String, spawn: Vector3) -> void:
+	_add_spawn(feature, spawn)
+	var label := Label3D.new()
+	label.name = feature + "Label"
+	label.text = text
+	label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
+	label.pixel_size = 0.01
+	label.position = spawn + Vector3(0.0, 2.2, -0.5)
+	_geometry.add_child(label)
+
+
+func _add_spawn(feature: String, at: Vector3) -> void:
+	var marker := Marker3D.new()
+	marker.name = feature
+	marker.position = at
+	_spawns.add_child(marker)
