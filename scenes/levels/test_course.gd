@@ -70,6 +70,11 @@ func spawn_point(feature: String) -> Vector3:
 	return Vector3.ZERO if marker == null else marker.global_position
 
 
+## The scripted tour of `make play` / `tools/tour.gd`: one overview picture.
+func tour_steps() -> Array[Dictionary]:
+	return [{"wait": 5}, {"shot": "overview"}]
+
+
 ## Every spawn point's name.
 func spawn_names() -> PackedStringArray:
 	var names := PackedStringArray()
