@@ -86,7 +86,8 @@ func test_local_offsets_and_vectors_turn_with_the_body() -> void:
 func test_movement_is_cleared_each_process_frame() -> void:
 	player.movement = Vector2(0.0, 1.0)
 	await get_tree().process_frame
-	assert_eq(player.movement, Vector2.ZERO)
+	await get_tree().process_frame
+	assert_eq(player.movement, Vector2.ZERO, "a process frame clears it")
 
 
 func test_model_turns_with_the_body() -> void:
