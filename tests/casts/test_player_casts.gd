@@ -140,7 +140,9 @@ func test_casts_are_recorded_for_the_frame_and_cleared_after_it() -> void:
 		player.ray_cast(Vector3(1, 1, 0), Vector3(1, -1, 0), false, true, "a")
 		player.ray_cast(Vector3(1, 1, 0), Vector3(1, 2, 0), false, true, "b")
 	await step_physics(1)
-	var casts := player.get_frame_casts()
+	# A test resumes after the whole frame ran, so the list is closed already.
+	assert_eq(player.get_frame_casts().size(), 0, "cleared at the end of the frame")
+	var casts := player.get_last_frame_casts()
 	assert_eq(casts.size(), 2, "both casts of the frame")
 	assert_eq(casts[0].id, "a")
 	assert_true(casts[0].success)
@@ -148,11 +150,8 @@ func test_casts_are_recorded_for_the_frame_and_cleared_after_it() -> void:
 	assert_false(casts[1].success, "b missed although it wanted a hit")
 	state.on_physics = Callable()
 	await step_physics(1)
-	assert_eq(player.get_frame_casts().size(), 0, "cleared after the frame")
-	assert_eq(player.get_last_frame_casts().size(), 2, "kept as the last frame's")
-	await step_physics(1)
-	assert_eq(player.get_last_frame_casts().size(), 0)
-	assert_eq(finished, [2, 0] as Array[int], "one list per finished frame (this one is open)")
+	assert_eq(player.get_last_frame_casts().size(), 0, "the next frame cast nothing")
+	assert_eq(finished, [2, 0] as Array[int], "one list per finished frame")
 
 
 func test_recording_can_be_turned_off() -> void:

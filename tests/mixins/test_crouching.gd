@@ -43,7 +43,7 @@ func test_stays_crouched_under_a_low_ceiling() -> void:
 	await step_physics(20)
 	assert_eq(crouched.uncrouch_count, 0)
 	assert_false(crouching.has_room, "the ceiling is 1.2 m up")
-	var checks := player.get_frame_casts().filter(
+	var checks := player.get_last_frame_casts().filter(
 		func(c: UltraCastRecord) -> bool: return c.id == "crouching/stand_up"
 	)
 	assert_eq(checks.size(), 1, "one head-room check per frame, recorded")
