@@ -5,7 +5,8 @@ extends UltraTest
 const ProbeState := preload("res://tests/player/fixtures/probe_state.gd")
 const SOFT := 0.5
 const HARD := 1.2
-const SMOOTH := 0.1
+## λ: halvings per second; one half-life is 1/λ seconds.
+const SMOOTH := 10.0
 
 var player: UltraPlayer
 var idle: ProbeState
@@ -25,10 +26,10 @@ func test_no_turning_inside_the_soft_threshold() -> void:
 
 
 func test_past_the_soft_threshold_the_body_damps_towards_the_look() -> void:
-	var result := _follow(0.0, 0.0, 1.0, SMOOTH)
+	var result := _follow(0.0, 0.0, 1.0, 1.0 / SMOOTH)
 	assert_almost_eq(result.y, 1.0, 1e-6, "the target becomes the look")
 	assert_almost_eq(result.x, 0.5, 1e-6, "one half-life covers half the turn: 1 − 2^(−1)")
-	var two := _follow(0.0, 0.0, 1.0, 2.0 * SMOOTH)
+	var two := _follow(0.0, 0.0, 1.0, 2.0 / SMOOTH)
 	assert_almost_eq(two.x, 0.75, 1e-6, "two half-lives: three quarters")
 
 
@@ -44,11 +45,11 @@ func test_damping_is_frame_rate_independent() -> void:
 
 func test_body_is_clamped_to_the_hard_threshold() -> void:
 	var result := UltraNaturalBodyRotationConfig.follow(
-		0.0, 0.0, 2.0, SOFT, HARD, 100.0, 1.0 / 60.0
+		0.0, 0.0, 2.0, SOFT, HARD, 0.01, 1.0 / 60.0
 	)
 	assert_almost_eq(result.x, 2.0 - HARD, 1e-6, "dragged to the hard limit at once")
 	var other_way := UltraNaturalBodyRotationConfig.follow(
-		0.0, 0.0, -2.0, SOFT, HARD, 100.0, 1.0 / 60.0
+		0.0, 0.0, -2.0, SOFT, HARD, 0.01, 1.0 / 60.0
 	)
 	assert_almost_eq(other_way.x, -2.0 + HARD, 1e-6)
 
@@ -56,7 +57,7 @@ func test_body_is_clamped_to_the_hard_threshold() -> void:
 func test_turns_the_short_way_across_the_seam() -> void:
 	var inside := _follow(3.0, 3.0, -3.0)
 	assert_eq(inside.x, 3.0, "0.28 rad apart across ±π: inside the soft threshold")
-	var past := _follow(2.5, 2.5, -2.5, SMOOTH)
+	var past := _follow(2.5, 2.5, -2.5, 1.0 / SMOOTH)
 	assert_almost_eq(
 		angle_difference(2.5, past.x), (TAU - 5.0) * 0.5, 1e-5, "half of the short way"
 	)

@@ -18,19 +18,17 @@ var head_follow_angle_hard_threshold := deg_to_rad(80.0):
 	set(value):
 		head_follow_angle_hard_threshold = value
 		emit_changed()
-## The time in which the body halves its remaining turn, in seconds (0: at once).
-@export_range(0.0, 2.0, 0.005, "or_greater", "suffix:s") var rotation_smoothness := 0.1:
+## λ of the turn's angle damping: how many times a second the body halves its remaining turn
+## (0: at once). See [UltraDamping].
+@export_range(0.0, 60.0, 0.1, "or_greater", "suffix:1/s") var rotation_smoothness := 10.0:
 	set(value):
 		rotation_smoothness = value
 		emit_changed()
 
 
-## Frame-rate independent angle damping: [code]lerp_angle(from, to, 1 − 2^(−Δt/λ))[/code] with
-## λ = [param smoothness] (the half-life; 0 reaches [param to] at once).
+## Frame-rate independent angle damping the short way: [method UltraDamping.damp_angle].
 static func damp_angle(from: float, to: float, smoothness: float, delta: float) -> float:
-	if smoothness <= 0.0:
-		return to
-	return lerp_angle(from, to, 1.0 - pow(2.0, -delta / smoothness))
+	return UltraDamping.damp_angle(from, to, smoothness, delta)
 
 
 ## One frame of the rule: returns [code]Vector2(new body yaw, new target yaw)[/code].
