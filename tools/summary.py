@@ -14,6 +14,10 @@ def main() -> int:
     path, fmt_ok, lint_ok = sys.argv[1], sys.argv[2] == "1", sys.argv[3] == "1"
     passed = int(fmt_ok) + int(lint_ok)
     failed = int(not fmt_ok) + int(not lint_ok)
+    if not fmt_ok:
+        print("FAILED gdformat --check (run `make format`)")
+    if not lint_ok:
+        print("FAILED gdlint")
     skipped = 0
     try:
         root = ET.parse(path).getroot()

@@ -44,9 +44,7 @@ func test_damping_is_frame_rate_independent() -> void:
 
 
 func test_body_is_clamped_to_the_hard_threshold() -> void:
-	var result := UltraNaturalBodyRotationConfig.follow(
-		0.0, 0.0, 2.0, SOFT, HARD, 0.01, 1.0 / 60.0
-	)
+	var result := UltraNaturalBodyRotationConfig.follow(0.0, 0.0, 2.0, SOFT, HARD, 0.01, 1.0 / 60.0)
 	assert_almost_eq(result.x, 2.0 - HARD, 1e-6, "dragged to the hard limit at once")
 	var other_way := UltraNaturalBodyRotationConfig.follow(
 		0.0, 0.0, -2.0, SOFT, HARD, 0.01, 1.0 / 60.0
