@@ -12,6 +12,14 @@ extends Node3D
 ## [codeblock]
 ## var head := model.get_slot_global_transform(UltraModelAnimator.Slot.HEAD)
 ## [/codeblock]
+## [br]Every frame, before the skeleton's modification, it applies the entity's
+## [UltraAnimationChannels] (what the states' [UltraAnimatorHelper]s drive) to the animators
+## ([method apply_channels]): core offsets, tilt, lean, spine twist and curl to the torso, the
+## global hand and foot positions to the limbs' targets, the knee and elbow spins to the limbs'
+## [member UltraLimbAnimator.joint_spin_angle]; the torso's yaw comes from [member body_yaw] and
+## the head's look from [member look_angle], both read from the owner body when it has them.
+## A model with no channels (no entity above it, none assigned) leaves its animators alone, so
+## they can be posed by hand or from the inspector.
 
 ## Emitted after every skeleton update, once [member slot_transforms] holds the new pose.
 signal slots_updated
@@ -38,19 +46,125 @@ signal slots_updated
 ## The right leg's IK.
 @export var right_leg: UltraLimbAnimator
 
+@export_group("Animation Channels")
+## Whether the channels are applied to the animators every frame (off: the animators keep what
+## code or the inspector sets).
+@export var apply_channels := true
+## The node whose channels ([method UltraAnimationChannels.for_node]) are applied and whose
+## body yaw and look angle are read; empty: the entity above the model (the nearest ancestor in
+## the group [code]ultra_entity[/code]).
+@export_node_path("Node") var channels_node: NodePath:
+	set(value):
+		channels_node = value
+		_source_resolved = false
+## Whether [member body_yaw] and [member look_angle] are read from the owner body every frame
+## (its [code]body_y_rotation[/code] or else its global yaw; its [code]look_angle[/code] when it
+## has one). Off: set them from code.
+@export var read_owner_body := true
+@export_group("")
+
+## The channels to apply, set from code; takes precedence over [member channels_node] and the
+## entity.
+var channels: UltraAnimationChannels
+## The body's yaw (radians, world). The torso turns by its difference to the model's own yaw,
+## so a model that is a child of a turning body gets no extra yaw.
+var body_yaw := 0.0
+## Where the model looks relative to its body (x = yaw, y = pitch, radians): the head animator's
+## [member UltraHeadAnimator.look_angle]. Read from the owner, it is the owner's look angle
+## minus [member body_yaw].
+var look_angle := Vector2.ZERO
+
 ## Every slot's transform in the skeleton's space, as of the last skeleton update
 ## (keys are [enum UltraModelAnimator.Slot] values).
 var slot_transforms: Dictionary[int, Transform3D] = {}
 
 var _connected_skeleton: Skeleton3D = null
+var _source: Node = null
+var _source_resolved := false
 
 
 func _enter_tree() -> void:
+	_source_resolved = false
 	_connect_skeleton()
 
 
 func _exit_tree() -> void:
+	_source_resolved = false
+	_source = null
 	_disconnect_skeleton()
+
+
+func _process(_delta: float) -> void:
+	if (
+		skeleton != null
+		and (
+			skeleton.modifier_callback_mode_process
+			!= Skeleton3D.MODIFIER_CALLBACK_MODE_PROCESS_PHYSICS
+		)
+	):
+		apply_channels_now()
+
+
+func _physics_process(_delta: float) -> void:
+	if (
+		skeleton != null
+		and (
+			skeleton.modifier_callback_mode_process
+			== Skeleton3D.MODIFIER_CALLBACK_MODE_PROCESS_PHYSICS
+		)
+	):
+		apply_channels_now()
+
+
+## The channels the model applies: [member channels] when set, else those of
+## [member channels_node] or of the entity above the model; [code]null[/code] when there are
+## none (a model on its own).
+func get_channels() -> UltraAnimationChannels:
+	if channels != null:
+		return channels
+	var source := _channels_source()
+	return null if source == null else UltraAnimationChannels.for_node(source)
+
+
+## Applies the channels, [member body_yaw] and [member look_angle] to the animators now (done
+## every frame before the skeleton's modification: in [code]_process[/code], or in
+## [code]_physics_process[/code] when the skeleton updates in physics). Does nothing in the
+## editor, when [member apply_channels] is off or when there are no channels. Non-finite values
+## never reach an animator: a NaN angle or offset counts as zero, a NaN position keeps the
+## limb's previous target.
+func apply_channels_now() -> void:
+	if not apply_channels or Engine.is_editor_hint() or skeleton == null:
+		return
+	var values := get_channels()
+	if values == null:
+		return
+	if read_owner_body:
+		_read_owner_body()
+	var model_yaw := yaw_of(skeleton.global_transform.basis)
+	var core_yaw := UltraModelAnimator.finite_or(wrapf(body_yaw - model_yaw, -PI, PI))
+	if torso != null:
+		torso.core_x_offset = UltraModelAnimator.finite_or(values.core_x_offset)
+		torso.core_y_offset = UltraModelAnimator.finite_or(values.core_y_offset)
+		torso.core_z_offset = UltraModelAnimator.finite_or(values.core_z_offset)
+		torso.core_yaw = core_yaw
+		torso.core_tilt = UltraModelAnimator.finite_or(values.core_tilt)
+		torso.core_lean = UltraModelAnimator.finite_or(values.core_lean)
+		torso.spine_twist = UltraModelAnimator.finite_or(values.spine_twist)
+		torso.spine_curl = UltraModelAnimator.finite_or(values.spine_curl)
+	if head != null:
+		head.look_angle = look_angle if look_angle.is_finite() else Vector2.ZERO
+	var to_skeleton := skeleton.global_transform.affine_inverse()
+	if not to_skeleton.is_finite():
+		return
+	_apply_limb(left_arm, to_skeleton, values.left_hand_position, values.left_elbow_y_rotation)
+	_apply_limb(right_arm, to_skeleton, values.right_hand_position, values.right_elbow_y_rotation)
+	_apply_limb(left_leg, to_skeleton, values.left_foot_position, values.left_knee_y_rotation)
+	_apply_limb(right_leg, to_skeleton, values.right_foot_position, values.right_knee_y_rotation)
+
+
+## The yaw (radians, about UP) of [param basis]: the angle that turns −Z onto its forward.
+static func yaw_of(basis: Basis) -> float:
+	return atan2(basis.z.x, basis.z.z)
 
 
 ## Every animator of the model that is set, in update order.
@@ -85,6 +199,48 @@ func publish_slots() -> void:
 		animator.publish_slots()
 		slot_transforms.merge(animator.slot_transforms, true)
 	slots_updated.emit()
+
+
+func _apply_limb(
+	limb: UltraLimbAnimator, to_skeleton: Transform3D, target: Vector3, spin: float
+) -> void:
+	if limb == null:
+		return
+	if target.is_finite():
+		limb.target_position = to_skeleton * target
+	limb.joint_spin_angle = UltraModelAnimator.finite_or(spin)
+
+
+## The node whose channels and body the model reads (cached until the tree or the path changes).
+func _channels_source() -> Node:
+	if not _source_resolved or (_source != null and not is_instance_valid(_source)):
+		_source_resolved = is_inside_tree()
+		_source = null
+		if not channels_node.is_empty():
+			_source = get_node_or_null(channels_node)
+		elif is_inside_tree():
+			_source = UltraEntity.find_above(self)
+	return _source
+
+
+func _read_owner_body() -> void:
+	var source := _channels_source()
+	if source == null:
+		return
+	var yaw := NAN
+	if &"body_y_rotation" in source:
+		var own: Variant = source.get(&"body_y_rotation")
+		if own is float:
+			yaw = own
+	if is_nan(yaw) and source is Node3D:
+		yaw = yaw_of((source as Node3D).global_transform.basis)
+	if is_finite(yaw):
+		body_yaw = yaw
+	if &"look_angle" in source:
+		var look: Variant = source.get(&"look_angle")
+		if look is Vector2:
+			var world_look: Vector2 = look
+			look_angle = Vector2(wrapf(world_look.x - body_yaw, -PI, PI), world_look.y)
 
 
 func _connect_skeleton() -> void:
