@@ -14,7 +14,7 @@ extends Node3D
 ## [/codeblock]
 ## [br]Every frame, before the skeleton's modification, it applies the entity's
 ## [UltraAnimationChannels] (what the states' [UltraAnimatorHelper]s drive) to the animators
-## ([method apply_channels]): core offsets, tilt, lean, spine twist and curl to the torso, the
+## ([method apply_channels_now]): core offsets, tilt, lean, spine twist and curl to the torso, the
 ## global hand and foot positions to the limbs' targets, the knee and elbow spins to the limbs'
 ## [member UltraLimbAnimator.joint_spin_angle]; the torso's yaw comes from [member body_yaw] and
 ## the head's look from [member look_angle], both read from the owner body when it has them.
