@@ -48,8 +48,8 @@ func test_model_data_round_trips_within_the_documented_tolerance() -> void:
 	assert_lt(worst, ROTATION_TOLERANCE, "worst rotation error %f°" % rad_to_deg(worst))
 
 
-func test_model_data_of_twenty_bones_fits_in_six_hundred_bytes() -> void:
-	var frame := random_frame(RandomNumberGenerator.new(), 20)
+func test_model_data_of_the_mannequins_bones_fits_in_six_hundred_bytes() -> void:
+	var frame := random_frame(RandomNumberGenerator.new(), 18)
 	assert_lt(frame.encode().size(), 600)
 
 

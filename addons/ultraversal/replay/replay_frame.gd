@@ -6,9 +6,9 @@ extends RefCounted
 ## pose, camera transform and FOV), [i]player data[/i] and [i]game data[/i] (debug: state, input,
 ## casts, errors, …). Debug data is plain data only — numbers, strings, booleans, arrays and
 ## dictionaries of them (use [method plain] for vectors) — so a file never holds objects.
-## [br][br]On disk ([method encode]) a bone rotation is quantized to 16 bits per quaternion
-## component: a decoded rotation is within [constant ROTATION_TOLERANCE_DEGREES] of the recorded
-## one; positions are kept as 32-bit floats, exactly as Godot stores them.
+## [br][br]On disk ([method encode]) a bone is its rotation as a quaternion and its position, in
+## 32-bit floats as Godot keeps them: positions come back exactly, rotations within float
+## rounding of the basis ↔ quaternion conversion ([constant ROTATION_TOLERANCE_DEGREES]).
 
 ## Part flags of the encoded frame.
 const HAS_MODEL := 1
@@ -18,13 +18,12 @@ const MAX_BONES := 1024
 ## Largest debug block a frame may declare, in bytes.
 const MAX_DEBUG_BYTES := 1 << 20
 ## How far a decoded bone rotation may be from the recorded one, in degrees.
-const ROTATION_TOLERANCE_DEGREES := 0.01
-## Bytes per encoded bone: 4 × int16 rotation + 3 × float32 position.
-const BONE_BYTES := 20
+const ROTATION_TOLERANCE_DEGREES := 0.0005
+## Bytes per encoded bone: 4 × float32 rotation + 3 × float32 position.
+const BONE_BYTES := 28
 const _MODEL_FIXED_BYTES := 4 * 3 + 4 * 12 + 4 + 2
 ## Largest frame record a file may declare, in bytes.
 const MAX_RECORD_BYTES := 1 + _MODEL_FIXED_BYTES + MAX_BONES * BONE_BYTES + 4 + MAX_DEBUG_BYTES
-const _Q := 32767.0
 
 ## Whether the frame carries model data.
 var has_model := false
@@ -66,11 +65,11 @@ func encode() -> PackedByteArray:
 		at += 6
 		for pose in bone_poses:
 			var q := pose.basis.get_rotation_quaternion()
-			bytes.encode_s16(at, roundi(q.x * _Q))
-			bytes.encode_s16(at + 2, roundi(q.y * _Q))
-			bytes.encode_s16(at + 4, roundi(q.z * _Q))
-			bytes.encode_s16(at + 6, roundi(q.w * _Q))
-			at = _encode_vector(bytes, at + 8, pose.origin)
+			bytes.encode_float(at, q.x)
+			bytes.encode_float(at + 4, q.y)
+			bytes.encode_float(at + 8, q.z)
+			bytes.encode_float(at + 12, q.w)
+			at = _encode_vector(bytes, at + 16, pose.origin)
 	if not debug.is_empty():
 		bytes.encode_u32(at, debug.size())
 		for i in debug.size():
@@ -105,14 +104,15 @@ static func decode(bytes: PackedByteArray, error: Array[String] = []) -> UltraRe
 		frame.bone_poses.resize(count)
 		for i in count:
 			var q := Quaternion(
-				bytes.decode_s16(at) / _Q,
-				bytes.decode_s16(at + 2) / _Q,
-				bytes.decode_s16(at + 4) / _Q,
-				bytes.decode_s16(at + 6) / _Q
+				bytes.decode_float(at),
+				bytes.decode_float(at + 4),
+				bytes.decode_float(at + 8),
+				bytes.decode_float(at + 12)
 			)
 			var length := q.length()
-			q = Quaternion.IDENTITY if length < 0.5 else q / length
-			frame.bone_poses[i] = Transform3D(Basis(q), _decode_vector(bytes, at + 8))
+			if not is_finite(length) or length < 0.5:
+				return _fail(error, "bone %d has no valid rotation" % i)
+			frame.bone_poses[i] = Transform3D(Basis(q / length), _decode_vector(bytes, at + 16))
 			at += BONE_BYTES
 		if not _finite(frame):
 			return _fail(error, "frame holds non-finite numbers")

@@ -1,0 +1,123 @@
+@icon("res://addons/ultraversal/icons/replay.svg")
+class_name UltraDebugReplay
+extends Node
+## The debug replay hotkey: [code]debug_replay[/code] (F5) freezes the game and plays back the
+## last seconds its [member recorder] kept; F5 again (or Exit) returns to the game.
+##
+## Entering playback takes the recorder's ring buffer and clears it (recording resumes from
+## nothing when the game continues), pauses the scene tree, and shows the frames on a copy of
+## [member model_scene] with the playback bar and a replay camera (Orbit, FreeFlight, POV).
+## [codeblock]
+## Player
+## ├── UltraReplayRecorder   (entity = the player, skeleton = the model's)
+## └── UltraDebugReplay      (recorder = ↑, model_scene = mannequin.tscn)
+## [/codeblock]
+
+## Emitted when playback starts.
+signal playback_started(replay: UltraReplay)
+## Emitted when the game resumes.
+signal playback_ended
+
+## The recorder whose frames are played.
+@export var recorder: UltraReplayRecorder
+## The model shown in playback (a scene with a [Skeleton3D], e.g. the mannequin).
+@export var model_scene: PackedScene
+
+## The playback while it runs, or [code]null[/code].
+var playback: UltraReplayPlayback
+## The camera of the playback, or [code]null[/code].
+var replay_camera: UltraReplayCamera
+## The playback bar, or [code]null[/code].
+var ui: UltraReplayUI
+
+var _player: UltraReplayPlayer
+var _layer: CanvasLayer
+var _previous_camera: Camera3D
+var _was_paused := false
+
+
+func _ready() -> void:
+	process_mode = Node.PROCESS_MODE_ALWAYS
+
+
+func _unhandled_input(event: InputEvent) -> void:
+	if event.is_action_pressed(UltraInputActions.DEBUG_REPLAY):
+		if is_playing_back():
+			stop_playback()
+		else:
+			start_playback()
+		get_viewport().set_input_as_handled()
+
+
+## Whether playback is on.
+func is_playing_back() -> bool:
+	return playback != null
+
+
+## Plays [param replay] (default: the recorder's last frames, which are then cleared).
+func start_playback(replay: UltraReplay = null) -> bool:
+	if is_playing_back():
+		return false
+	if replay == null:
+		if recorder == null or recorder.replay.frame_count() == 0:
+			push_warning("[ultraversal] nothing recorded to play back")
+			return false
+		replay = recorder.replay.snapshot()
+		recorder.replay.clear()
+	if recorder != null:
+		recorder.recording = false
+	_was_paused = get_tree().paused
+	get_tree().paused = true
+	_previous_camera = get_viewport().get_camera_3d()
+	_player = UltraReplayPlayer.new()
+	_player.name = "ReplayPlayer"
+	if model_scene != null:
+		var model := model_scene.instantiate()
+		_player.add_child(model)
+		var skeletons := model.find_children("*", "Skeleton3D", true, false)
+		if model is Skeleton3D:
+			skeletons.push_front(model)
+		_player.skeleton = skeletons[0] as Skeleton3D if not skeletons.is_empty() else null
+	add_child(_player)
+	_player.silence_modifiers()
+	replay_camera = UltraReplayCamera.new()
+	replay_camera.target = _player
+	add_child(replay_camera)
+	replay_camera.make_current()
+	playback = UltraReplayPlayback.new()
+	playback.player = _player
+	add_child(playback)
+	playback.frame_shown.connect(
+		func(_i: int, f: UltraReplayFrame) -> void: replay_camera.follow_frame(f)
+	)
+	playback.replay = replay
+	_layer = CanvasLayer.new()
+	_layer.layer = 100
+	add_child(_layer)
+	ui = UltraReplayUI.new()
+	_layer.add_child(ui)
+	ui.setup(playback, replay_camera)
+	ui.exit_requested.connect(stop_playback)
+	playback.play()
+	playback_started.emit(replay)
+	return true
+
+
+## Leaves playback and resumes the game.
+func stop_playback() -> void:
+	if not is_playing_back():
+		return
+	for node: Node in [_layer, playback, replay_camera, _player]:
+		if is_instance_valid(node):
+			node.queue_free()
+	playback = null
+	replay_camera = null
+	ui = null
+	_player = null
+	_layer = null
+	if is_instance_valid(_previous_camera):
+		_previous_camera.make_current()
+	get_tree().paused = _was_paused
+	if recorder != null:
+		recorder.recording = true
+	playback_ended.emit()
