@@ -42,6 +42,10 @@ const PHYSICS_PRIORITY := (1 << 30) + 10
 ## The frames recorded (a ring buffer of [member capacity] frames).
 var replay := UltraReplay.new()
 
+## Whether frames are streamed to the editor's timeline (the editor turns it on when it runs the
+## game with the dock).
+var live_streaming := false
+
 var _latest_poses: Array[Transform3D] = []
 var _server: UltraComponent.StateMachineScript
 var _errors: UltraErrorLog
@@ -62,6 +66,8 @@ func _ready() -> void:
 			replay.bone_names.append(skeleton.get_bone_name(i))
 		skeleton.skeleton_updated.connect(_on_skeleton_updated)
 		_on_skeleton_updated()
+	if EngineDebugger.is_active() and not EngineDebugger.has_capture("ultraversal"):
+		EngineDebugger.register_message_capture("ultraversal", _on_editor_message)
 
 
 func _physics_process(_delta: float) -> void:
@@ -90,6 +96,48 @@ func record_frame() -> UltraReplayFrame:
 		frame.game = _game_data()
 	replay.push_frame(frame)
 	frame_recorded.emit(frame)
+	# Every other frame is enough for the timeline and keeps the debugger's queue small.
+	if live_streaming and record_debug and Engine.get_physics_frames() % 2 == 0:
+		if EngineDebugger.is_active():
+			EngineDebugger.send_message("ultraversal:frame", live_message(frame))
+	return frame
+
+
+## The compact form of [param frame] the editor's timeline receives: physics frame, position,
+## state, abilities, held actions, errors.
+static func live_message(frame: UltraReplayFrame) -> Array:
+	return [
+		frame.game.get("physics_frame", 0),
+		UltraReplayFrame.plain(frame.position),
+		frame.player.get(UltraTimelineModel.STATE_KEY, ""),
+		frame.player.get(UltraTimelineModel.ABILITIES_KEY, []),
+		frame.game.get(UltraTimelineModel.ACTIONS_KEY, []),
+		frame.game.get(UltraTimelineModel.ERRORS_KEY, []),
+	]
+
+
+## The frame a [method live_message] describes, or [code]null[/code] if it is malformed.
+static func frame_from_live_message(data: Array) -> UltraReplayFrame:
+	if data.size() != 6 or not data[1] is Array or (data[1] as Array).size() != 3:
+		return null
+	var position := data[1] as Array
+	var coordinates := PackedFloat32Array()
+	for value: Variant in position:
+		if not (value is float or value is int):
+			return null
+		coordinates.append(value as float)
+	var frame := UltraReplayFrame.new()
+	frame.position = Vector3(coordinates[0], coordinates[1], coordinates[2])
+	frame.player = {
+		"position": position,
+		UltraTimelineModel.STATE_KEY: str(data[2]),
+		UltraTimelineModel.ABILITIES_KEY: data[3] if data[3] is Array else [],
+	}
+	frame.game = {
+		"physics_frame": data[0],
+		UltraTimelineModel.ACTIONS_KEY: data[4] if data[4] is Array else [],
+		UltraTimelineModel.ERRORS_KEY: data[5] if data[5] is Array else [],
+	}
 	return frame
 
 
@@ -154,6 +202,20 @@ func _game_data() -> Dictionary:
 		UltraTimelineModel.ACTIONS_KEY: held,
 		UltraTimelineModel.ERRORS_KEY: Array(_errors.drain()),
 	}
+
+
+func _on_editor_message(message: String, data: Array) -> bool:
+	match message:
+		"live":
+			live_streaming = not data.is_empty() and data[0] == true
+		"recording":
+			recording = not data.is_empty() and data[0] == true
+		"save":
+			var path := save_replay()
+			EngineDebugger.send_message("ultraversal:saved", [path])
+		_:
+			return false
+	return true
 
 
 func _on_skeleton_updated() -> void:
