@@ -34,6 +34,8 @@ var _segments := 0
 
 
 func _ready() -> void:
+	# Drawing goes on while the game is paused (replay playback freezes the live scene).
+	process_mode = Node.PROCESS_MODE_ALWAYS
 	top_level = true
 	process_priority = 1 << 20
 	for on_top: bool in [false, true]:

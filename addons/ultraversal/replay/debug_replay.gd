@@ -29,11 +29,16 @@ var playback: UltraReplayPlayback
 var replay_camera: UltraReplayCamera
 ## The playback bar, or [code]null[/code].
 var ui: UltraReplayUI
+## The overlay shown over playback, or [code]null[/code].
+var overlay: UltraDebugOverlay
+## Whether playback draws each frame's casts, targets and colliders.
+var draw_frames := false
 
 var _player: UltraReplayPlayer
 var _layer: CanvasLayer
 var _previous_camera: Camera3D
 var _was_paused := false
+var _errors_line := ""
 
 
 func _ready() -> void:
@@ -98,6 +103,12 @@ func start_playback(replay: UltraReplay = null) -> bool:
 	_layer.add_child(ui)
 	ui.setup(playback, replay_camera)
 	ui.exit_requested.connect(stop_playback)
+	overlay = UltraDebugOverlay.new()
+	overlay.visible = false
+	_layer.add_child(overlay)
+	ui.debug_option_toggled.connect(_on_debug_option)
+	playback.frame_shown.connect(_on_frame_shown)
+	_errors_line = _recorded_errors(replay)
 	playback.play()
 	playback_started.emit(replay)
 	return true
@@ -113,6 +124,7 @@ func stop_playback() -> void:
 	playback = null
 	replay_camera = null
 	ui = null
+	overlay = null
 	_player = null
 	_layer = null
 	if is_instance_valid(_previous_camera):
@@ -121,3 +133,43 @@ func stop_playback() -> void:
 	if recorder != null:
 		recorder.recording = true
 	playback_ended.emit()
+
+
+func _process(_delta: float) -> void:
+	if overlay != null and overlay.visible and playback != null:
+		var mouse := get_viewport().get_mouse_position()
+		overlay.set_hovered_cast(
+			UltraFrameDrawer.cast_near(playback.get_current_frame(), replay_camera, mouse)
+		)
+		if draw_frames and not playback.playing:
+			UltraFrameDrawer.draw(playback.get_current_frame())
+
+
+func _on_frame_shown(_index: int, frame: UltraReplayFrame) -> void:
+	if draw_frames and playback.playing:
+		UltraFrameDrawer.draw(frame)
+	if overlay.visible:
+		overlay.show_frame(frame, _errors_line)
+
+
+func _on_debug_option(option: UltraReplayUI.DebugOption, enabled: bool) -> void:
+	match option:
+		UltraReplayUI.DebugOption.DEBUG_DRAW:
+			draw_frames = enabled
+		UltraReplayUI.DebugOption.OVERLAY:
+			overlay.visible = enabled
+			overlay.show_frame(playback.get_current_frame(), _errors_line)
+
+
+static func _recorded_errors(replay: UltraReplay) -> String:
+	var count := 0
+	var frames := 0
+	for i in replay.frame_count():
+		var frame := replay.get_frame(i)
+		var errors: Variant = (
+			null if frame == null else frame.game.get(UltraTimelineModel.ERRORS_KEY)
+		)
+		if errors is Array and not (errors as Array).is_empty():
+			count += (errors as Array).size()
+			frames += 1
+	return "debug replay: %d errors in %d frames" % [count, frames]

@@ -170,8 +170,9 @@ func _player_data() -> Dictionary:
 	for property: String in ["look_angle", "movement", "body_y_rotation"]:
 		if property in entity:
 			data[property] = UltraReplayFrame.plain(entity.get(property))
+	var state: UltraState = null
 	if _server != null and _server.has_entity(entity):
-		var state := _server.get_current_state(entity)
+		state = _server.get_current_state(entity)
 		data[UltraTimelineModel.STATE_KEY] = "" if state == null else String(state.name)
 		var abilities: Array[String] = []
 		for ability in _server.get_enabled_abilities(entity):
@@ -184,10 +185,62 @@ func _player_data() -> Dictionary:
 	if entity.has_method("get_frame_casts"):
 		var casts: Array = []
 		for cast: Variant in entity.call("get_frame_casts") as Array:
-			if cast is Object and (cast as Object).has_method("to_plain"):
-				casts.append((cast as Object).call("to_plain"))
+			casts.append(_plain_of(cast))
 		data["casts"] = casts
+	if state != null and state.has_method("get_debug_shapes"):
+		data["extra_shapes"] = UltraReplayFrame.plain(state.call("get_debug_shapes"))
+	var channels := _channels()
+	if channels != null:
+		data["limb_targets"] = {
+			"left_hand": UltraReplayFrame.plain(channels.left_hand_position),
+			"right_hand": UltraReplayFrame.plain(channels.right_hand_position),
+			"left_foot": UltraReplayFrame.plain(channels.left_foot_position),
+			"right_foot": UltraReplayFrame.plain(channels.right_foot_position),
+		}
+	var body_object := entity as CollisionObject3D
+	if body_object != null:
+		data["colliders"] = _colliders(body_object)
 	return data
+
+
+## Every enabled shape of [param body], in global space, as plain data.
+static func _colliders(body: CollisionObject3D) -> Array:
+	var shapes: Array = []
+	for owner_id in body.get_shape_owners():
+		if body.is_shape_owner_disabled(owner_id):
+			continue
+		var where := body.global_transform * body.shape_owner_get_transform(owner_id)
+		for i in body.shape_owner_get_shape_count(owner_id):
+			var shape := body.shape_owner_get_shape(owner_id, i)
+			(
+				shapes
+				. append(
+					{
+						"transform": UltraReplayFrame.plain(where),
+						"shape": UltraReplayFrame.plain(UltraCastRecord.describe_shape(shape)),
+					}
+				)
+			)
+	return shapes
+
+
+## A recorded cast as plain data (its [code]to_plain()[/code] or [code]to_dictionary()[/code]).
+static func _plain_of(cast: Variant) -> Variant:
+	if cast is Object:
+		var object := cast as Object
+		if object.has_method("to_plain"):
+			return object.call("to_plain")
+		if object.has_method("to_dictionary"):
+			return UltraReplayFrame.plain(object.call("to_dictionary"))
+	return UltraReplayFrame.plain(cast)
+
+
+func _channels() -> UltraAnimationChannels:
+	if UltraAnimationChannels.PROPERTY in entity:
+		return entity.get(UltraAnimationChannels.PROPERTY) as UltraAnimationChannels
+	if entity.has_meta(UltraAnimationChannels.META):
+		return entity.get_meta(UltraAnimationChannels.META) as UltraAnimationChannels
+	return null
 
 
 func _game_data() -> Dictionary:
