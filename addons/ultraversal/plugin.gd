@@ -8,10 +8,15 @@ const AUTOLOAD_NAME := "StateMachine"
 const AUTOLOAD_PATH := "res://addons/ultraversal/state_machine/state_machine.gd"
 const TimelineDock := preload("editor/timeline_dock.gd")
 const DebuggerPlugin := preload("editor/debugger_plugin.gd")
+const ReplayPreview := preload("editor/replay_preview.gd")
+## Project setting: the model scene the 3D preview poses (default: the project's mannequin).
+const PREVIEW_MODEL_SETTING := "ultraversal/replay/preview_model"
+const DEFAULT_PREVIEW_MODEL := "res://scenes/mannequin/mannequin.tscn"
 
 var _dock: EditorDock
 var _timeline: TimelineDock
 var _debugger: DebuggerPlugin
+var _preview: ReplayPreview
 
 
 func _enable_plugin() -> void:
@@ -42,9 +47,12 @@ func _enter_tree() -> void:
 		func(on: bool) -> void: _debugger.broadcast("ultraversal:recording", [on])
 	)
 	_timeline.live_save_requested.connect(func() -> void: _debugger.broadcast("ultraversal:save"))
+	_timeline.frame_selected.connect(_show_preview)
+	scene_changed.connect(func(_root: Node) -> void: _remove_preview())
 
 
 func _exit_tree() -> void:
+	_remove_preview()
 	if _debugger != null:
 		remove_debugger_plugin(_debugger)
 		_debugger = null
@@ -53,3 +61,24 @@ func _exit_tree() -> void:
 		_dock.queue_free()
 		_dock = null
 		_timeline = null
+
+
+## Poses the preview in the edited 3D scene (added without an owner: never saved).
+func _show_preview(frame: UltraReplayFrame) -> void:
+	var root := EditorInterface.get_edited_scene_root() as Node3D
+	if root == null:
+		return
+	if _preview == null or not is_instance_valid(_preview) or _preview.get_parent() != root:
+		_remove_preview()
+		_preview = ReplayPreview.new()
+		var path := str(ProjectSettings.get_setting(PREVIEW_MODEL_SETTING, DEFAULT_PREVIEW_MODEL))
+		if ResourceLoader.exists(path):
+			_preview.model_scene = load(path) as PackedScene
+		root.add_child(_preview)
+	_preview.show_frame(frame)
+
+
+func _remove_preview() -> void:
+	if _preview != null and is_instance_valid(_preview):
+		_preview.queue_free()
+	_preview = null

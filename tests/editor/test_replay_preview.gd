@@ -1,0 +1,56 @@
+extends UltraAnimTest
+## The editor's 3D preview, exercised without the editor: the pose goes on through a modifier
+## (the bones' own poses stay untouched) and the frame's casts become lines.
+
+const ReplayPreview := preload("res://addons/ultraversal/editor/replay_preview.gd")
+const MANNEQUIN := preload("res://scenes/mannequin/mannequin.tscn")
+
+
+func _frame(bones: int) -> UltraReplayFrame:
+	var frame := UltraReplayFrame.new()
+	frame.has_model = true
+	frame.position = Vector3(2, 0, -3)
+	for i in bones:
+		frame.bone_poses.append(Transform3D(Basis(Vector3.RIGHT, 0.3), Vector3(0, 0.1, 0)))
+	var hit := UltraCastRecord.ray("a", Vector3(0, 1, 0), Vector3(0, -1, 0), true, Vector3.ZERO)
+	var miss := UltraCastRecord.ray("b", Vector3(1, 1, 0), Vector3(1, -1, 0), false)
+	frame.player = {
+		"casts":
+		[
+			UltraReplayFrame.plain(hit.to_dictionary()),
+			UltraReplayFrame.plain(miss.to_dictionary()),
+		]
+	}
+	return frame
+
+
+func test_the_preview_poses_the_model_without_touching_its_bones() -> void:
+	var preview := ReplayPreview.new()
+	preview.model_scene = MANNEQUIN
+	add_node(preview)
+	var probe := MANNEQUIN.instantiate() as UltraPlayerModel
+	var bones := probe.skeleton.get_bone_count()
+	probe.free()
+	var frame := _frame(bones)
+	preview.show_frame(frame)
+	var skeleton := preview.find_children("*", "Skeleton3D", true, false)[0] as Skeleton3D
+	var own_pose := skeleton.get_bone_pose(3)
+	watch_skeleton(skeleton)
+	await advance_skeleton(skeleton)
+	var head := skeleton.get_bone_name(3)
+	var shown := bone_pose(skeleton, head)
+	assert_ne(shown, skeleton.get_bone_global_rest(3), "the recorded pose is shown")
+	assert_eq(skeleton.get_bone_pose(3), own_pose, "the bone's own pose is unchanged afterwards")
+	assert_vector3_near(
+		preview.get_child(1).get("global_position") as Vector3, frame.position, 1e-5
+	)
+	assert_eq(preview.segment_count(), 2, "one line per ray")
+
+
+func test_a_frame_without_casts_clears_the_lines() -> void:
+	var preview := ReplayPreview.new()
+	add_node(preview)
+	preview.show_frame(_frame(0))
+	assert_eq(preview.segment_count(), 2)
+	preview.show_frame(UltraReplayFrame.new())
+	assert_eq(preview.segment_count(), 0)
