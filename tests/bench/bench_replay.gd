@@ -35,7 +35,7 @@ func _run() -> void:
 		frame.bone_poses = poses.duplicate()
 		replay.push_frame(frame)
 	var record_us := float(Time.get_ticks_usec() - t0) / frames
-	print("BENCH replay_record_model_frame %.2f us" % record_us)
+	print("BENCH replay_build_and_push_synthetic_frame %.2f us" % record_us)
 	UltraReplayFile.save(replay, PATH)
 	model_bytes = FileAccess.get_file_as_bytes(PATH).size()
 	print("BENCH replay_disk_bytes_per_frame_model %.1f bytes" % (float(model_bytes) / frames))
@@ -53,4 +53,39 @@ func _run() -> void:
 			print("# seek returned a bad frame at %d" % index)
 	print("BENCH replay_seek_worst_30min %.3f ms" % (worst_seek / 1000.0))
 	DirAccess.remove_absolute(PATH)
+	_bench_recorder()
 	quit(0)
+
+
+## The real recorder on the mannequin: model data only, and with every debug field.
+func _bench_recorder() -> void:
+	var model := (load("res://scenes/mannequin/mannequin.tscn") as PackedScene).instantiate()
+	root.add_child(model)
+	var recorder := UltraReplayRecorder.new()
+	recorder.entity = model as Node3D
+	recorder.skeleton = (model as UltraPlayerModel).skeleton
+	recorder.recording = false
+	recorder.capacity = 0
+	root.add_child(recorder)
+	for debug: bool in [false, true]:
+		recorder.record_debug = debug
+		recorder.replay.clear()
+		var frames := 3000
+		var t0 := Time.get_ticks_usec()
+		for i in frames:
+			recorder.record_frame()
+		var cost := float(Time.get_ticks_usec() - t0) / frames
+		var label := "full_debug" if debug else "model"
+		print("BENCH replay_recorder_frame_%s %.2f us" % [label, cost])
+		UltraReplayFile.save(recorder.replay, PATH)
+		var size := FileAccess.get_file_as_bytes(PATH).size()
+		print(
+			(
+				"BENCH replay_disk_bytes_per_frame_%s_recorder %.1f bytes"
+				% [label, float(size) / frames]
+			)
+		)
+		DirAccess.remove_absolute(PATH)
+	print("# recorder: %d bones per frame" % recorder.replay.bone_names.size())
+	recorder.queue_free()
+	model.queue_free()
