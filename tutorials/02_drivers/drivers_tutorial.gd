@@ -66,12 +66,12 @@ func _physics_process(delta: float) -> void:
 func tour_steps() -> Array[Dictionary]:
 	return [
 		{"wait": 30},
-		{"shot": "02_drivers_at_rest"},
-		{"press": "drivers_toggle_target", "frames": 2},
-		{"wait": 12},
-		{"shot": "02_drivers_rising"},
+		{"shot": "02_drivers_at_rest", "picture": "res://tutorials/02_drivers/images/at_rest.jpg"},
+		{"press": "drivers_toggle_target", "hold": ["drivers_toggle_target"], "frames": 2},
+		{"wait": 28},
+		{"shot": "02_drivers_rising", "picture": "res://tutorials/02_drivers/images/rising.jpg"},
 		{"wait": 90},
-		{"shot": "02_drivers_arrived"},
+		{"shot": "02_drivers_arrived", "picture": "res://tutorials/02_drivers/images/arrived.jpg"},
 	]
 
 

@@ -87,16 +87,28 @@ func is_crouch_chosen() -> bool:
 func tour_steps() -> Array[Dictionary]:
 	return [
 		{"wait": 45},
-		{"shot": "03_layers_arms_up"},
-		{"press": "layers_toggle_balancing", "frames": 2},
+		{
+			"shot": "03_layers_arms_up",
+			"picture": "res://tutorials/03_driver_layers/images/arms_up.jpg"
+		},
+		{"press": "layers_toggle_balancing", "hold": ["layers_toggle_balancing"], "frames": 2},
 		{"wait": 45},
-		{"shot": "03_layers_balancing"},
-		{"press": "layers_choose_pose", "frames": 2},
+		{
+			"shot": "03_layers_balancing",
+			"picture": "res://tutorials/03_driver_layers/images/balancing.jpg"
+		},
+		{"press": "layers_choose_pose", "hold": ["layers_choose_pose"], "frames": 2},
 		{"wait": 45},
-		{"shot": "03_layers_balancing_crouch"},
-		{"press": "layers_toggle_balancing", "frames": 2},
+		{
+			"shot": "03_layers_balancing_crouch",
+			"picture": "res://tutorials/03_driver_layers/images/balancing_crouch.jpg"
+		},
+		{"press": "layers_toggle_balancing", "hold": ["layers_toggle_balancing"], "frames": 2},
 		{"wait": 45},
-		{"shot": "03_layers_crouch"},
+		{
+			"shot": "03_layers_crouch",
+			"picture": "res://tutorials/03_driver_layers/images/crouch.jpg"
+		},
 	]
 
 
