@@ -81,6 +81,9 @@ var slot_transforms: Dictionary[int, Transform3D] = {}
 var _connected_skeleton: Skeleton3D = null
 var _source: Node = null
 var _source_resolved := false
+## The entity's channels the model listens to, and whether a helper drove them yet.
+var _watched: UltraAnimationChannels = null
+var _watched_driven := false
 
 
 func _enter_tree() -> void:
@@ -129,14 +132,16 @@ func get_channels() -> UltraAnimationChannels:
 ## Applies the channels, [member body_yaw] and [member look_angle] to the animators now (done
 ## every frame before the skeleton's modification: in [code]_process[/code], or in
 ## [code]_physics_process[/code] when the skeleton updates in physics). Does nothing in the
-## editor, when [member apply_channels] is off or when there are no channels. Non-finite values
+## editor, when [member apply_channels] is off or when there are no channels; the entity's
+## channels count only once an animator helper drove them (before that they are all zeros,
+## which would pull the hands and feet to the world's origin). Non-finite values
 ## never reach an animator: a NaN angle or offset counts as zero, a NaN position keeps the
 ## limb's previous target.
 func apply_channels_now() -> void:
 	if not apply_channels or Engine.is_editor_hint() or skeleton == null:
 		return
 	var values := get_channels()
-	if values == null:
+	if values == null or (values != channels and not _is_driven(values)):
 		return
 	if read_owner_body:
 		_read_owner_body()
@@ -199,6 +204,21 @@ func publish_slots() -> void:
 		animator.publish_slots()
 		slot_transforms.merge(animator.slot_transforms, true)
 	slots_updated.emit()
+
+
+## Whether [param values] (the entity's channels) were driven since the model found them.
+func _is_driven(values: UltraAnimationChannels) -> bool:
+	if values != _watched:
+		if _watched != null and _watched.updated.is_connected(_on_channels_updated):
+			_watched.updated.disconnect(_on_channels_updated)
+		_watched = values
+		_watched_driven = false
+		_watched.updated.connect(_on_channels_updated, CONNECT_ONE_SHOT)
+	return _watched_driven
+
+
+func _on_channels_updated() -> void:
+	_watched_driven = true
 
 
 func _apply_limb(

@@ -190,3 +190,19 @@ func test_a_model_without_channels_leaves_its_animators_alone() -> void:
 	assert_null(model.get_channels(), "no entity, no channels")
 	assert_almost_eq(model.torso.core_y_offset, -0.3, 1e-6)
 	assert_vector3_near(model.left_arm.target_position, Vector3(-0.3, 1.5, -0.2), 1e-6)
+
+
+func test_channels_no_helper_drove_yet_are_not_applied() -> void:
+	entity = Node3D.new()
+	UltraEntity.mark(entity)
+	model = (load(MANNEQUIN_PATH) as PackedScene).instantiate() as UltraPlayerModel
+	entity.add_child(model)
+	add_node(entity)
+	var before := model.left_arm.target_position
+	await get_tree().process_frame
+	await get_tree().process_frame
+	assert_not_null(model.get_channels(), "the entity has channels")
+	assert_vector3_near(model.left_arm.target_position, before, 1e-6, "zeros not applied")
+	UltraAnimationChannels.for_node(entity).updated.emit()
+	await get_tree().process_frame
+	assert_vector3_near(model.left_arm.target_position, Vector3.ZERO, 1e-6, "applied once driven")
