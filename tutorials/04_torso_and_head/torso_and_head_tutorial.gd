@@ -25,7 +25,7 @@ const ACTIONS := {
 }
 
 ## How fast the parameters follow their targets (halvings per second; 0 snaps).
-@export_range(0.0, 30.0, 0.1, "or_greater") var smoothness := 8.0
+@export_range(0.0, 30.0, 0.1, "or_greater") var smoothness := 10.0
 
 ## The parameters' current values (metres, radians), what the animators get.
 var current: Dictionary[StringName, float] = {}
@@ -116,7 +116,7 @@ func tour_steps() -> Array[Dictionary]:
 	var folder := "res://tutorials/04_torso_and_head/images/"
 	return [
 		{"wait": 20},
-		{"shot": "04_rest", "picture": folder + "rest.jpg"},
+		{"shot": "04_rest"},
 		{"hold": ["torso_head_pose_1"], "frames": 2},
 		{"wait": 45},
 		{"shot": "04_fig_2_5_a", "picture": folder + "fig_2_5_a.jpg"},
@@ -152,7 +152,7 @@ func _explanation() -> String:
 				"   y_rot = Quaternion(UP, core_yaw)",
 				"   core rotation = y_rot * (tilt * lean)",
 				"   core offset = y_rot * (x, y + default_y, z)",
-				"   spine bone i = twist(twist · twist_influenceᵢ) * curl(curl · curl_influenceᵢ)",
+				"   spine bone i = twist(twist · twist_influence_i) * curl(curl · curl_influence_i)",
 				"UltraHeadAnimator turns neck and head to look (yaw, pitch):",
 				"   diff = pitch − torso bend (tilt + curl share)",
 				"   neck = yaw * pitch · neck_curve(diff)",
