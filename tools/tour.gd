@@ -12,7 +12,8 @@ extends SceneTree
 ## [br]Steps: [code]{"wait": frames}[/code] (nothing held),
 ## [code]{"hold": [actions], "frames": n}[/code] (exactly these actions held for n frames: one
 ## held by two steps in a row stays pressed, a new one is seen as just pressed in its first
-## frame), [code]{"look": Vector2(pixels)}[/code] (mouse motion) and [code]{"shot": name}[/code].
+## frame; [code]"press"[/code] is the same with one action), [code]{"look": Vector2(pixels)}[/code]
+## (mouse motion) and [code]{"shot": name}[/code].
 
 ## Width of the README pictures, in pixels (height keeps the aspect).
 const PICTURE_WIDTH := 960
@@ -54,8 +55,9 @@ func _run() -> void:
 		if step.has("wait"):
 			_set_held([])
 			await _frames(step["wait"] as int)
-		if step.has("hold"):
-			_set_held(step["hold"] as Array)
+		if step.has("hold") or step.has("press"):
+			var held: Variant = step.get("hold", step.get("press"))
+			_set_held(held as Array if held is Array else [held])
 			await _frames(step.get("frames", 1) as int)
 		if step.has("look"):
 			var motion := InputEventMouseMotion.new()

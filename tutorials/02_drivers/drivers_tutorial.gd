@@ -100,7 +100,7 @@ func _explanation() -> String:
 			[
 				"Tutorial 02 — Drivers",
 				"The sphere's height is driven by sphere_height.tres, a function chain [Damping]:",
-				"    height = driver.drive(height, Δt)        damping: lerp(a, b, 1 − 2^(−Δt/λ))",
+				"    height = driver.drive(height, Δt)        damping: lerp(a, b, 1 − 2^(−Δt·λ))",
 				"",
 				(
 					"Space  toggle the target (set_target from code): %.1f m"

@@ -4,7 +4,7 @@ class_name UltraFloatAngleDampingFunction
 extends UltraFloatDriverFunction
 ## Damping for angles (radians): like [UltraFloatDampingFunction], the short way round.
 ##
-## [code]a' = lerp_angle(a, b, 1 − 2^(−Δt/λ))[/code]: from 170° to −170° it turns 20°, not 340°.
+## [code]a' = lerp_angle(a, b, 1 − 2^(−Δt·λ))[/code]: from 170° to −170° it turns 20°, not 340°.
 
 ## λ: how many times a second the angle to the target halves (0 snaps to the target).
 @export_range(0.0, 30.0, 0.001, "or_greater", "suffix:1/s") var smoothness := 20.0:

@@ -4,7 +4,7 @@ class_name UltraFloatDampingFunction
 extends UltraFloatDriverFunction
 ## Moves the channel from its current value towards the target, frame-rate independently.
 ##
-## Freya Holmér's damping, [code]a' = lerp(a, b, 1 − 2^(−Δt/λ))[/code] with [code]a[/code] the
+## Freya Holmér's damping, [code]a' = lerp(a, b, 1 − 2^(−Δt·λ))[/code] with [code]a[/code] the
 ## current value, [code]b[/code] the target and [code]λ[/code] = [member smoothness]: the distance
 ## to the target halves λ times a second (see [UltraDamping] for the thesis' form).
 

@@ -4,7 +4,7 @@ class_name UltraVector3AngleDampingFunction
 extends UltraVector3DriverFunction
 ## Damping for three angles (radians, e.g. Euler angles), each the short way round.
 ##
-## [code]a' = lerp_angle(a, b, 1 − 2^(−Δt/λ))[/code] per component.
+## [code]a' = lerp_angle(a, b, 1 − 2^(−Δt·λ))[/code] per component.
 
 ## λ: how many times a second each angle's distance to its target halves (0 snaps).
 @export_range(0.0, 30.0, 0.001, "or_greater", "suffix:1/s") var smoothness := 20.0:
