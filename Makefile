@@ -42,7 +42,11 @@ addons/gd-tools-test/gd_tools_test.gd: $(VENV)/.installed
 	@rm -f out-import.log
 	@mkdir -p .godot && touch $@
 
-setup: $(VENV)/.installed godot addons/gd-tools-test/gd_tools_test.gd .godot/.ultraversal-imported
+# out/ holds screenshots and reports; .gdignore keeps Godot from importing them as assets.
+out/.gdignore:
+	@mkdir -p out && touch $@
+
+setup: out/.gdignore $(VENV)/.installed godot addons/gd-tools-test/gd_tools_test.gd .godot/.ultraversal-imported
 
 ## Checks -------------------------------------------------------------------
 format:
