@@ -24,7 +24,8 @@ var gait: UltraGaitState:
 
 
 func _process(_delta: float) -> void:
-	queue_redraw()
+	if gait != null:
+		queue_redraw()
 
 
 func _draw() -> void:
