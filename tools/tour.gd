@@ -14,6 +14,8 @@ extends SceneTree
 ## held by two steps in a row stays pressed, a new one is seen as just pressed in its first
 ## frame; [code]"press"[/code] is the same with one action), [code]{"look": Vector2(pixels)}[/code]
 ## (mouse motion) and [code]{"shot": name}[/code].
+## [br]With [code]--replay=<path>[/code] the tour is also recorded (the scene's own
+## [UltraReplayRecorder], or one added to its first entity) and saved there: a demo replay.
 
 ## Width of the README pictures, in pixels (height keeps the aspect).
 const PICTURE_WIDTH := 960
@@ -49,6 +51,7 @@ func _run() -> void:
 		quit(1)
 		return
 	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path(out_dir))
+	var recorder: UltraReplayRecorder = _recorder_for(scene) if _options.has("replay") else null
 	var steps: Array = scene.call("tour_steps")
 	var shots := 0
 	for step: Dictionary in steps:
@@ -72,7 +75,33 @@ func _run() -> void:
 			% [scene_path, steps.size(), shots, out_dir]
 		)
 	)
+	if recorder != null:
+		var saved := recorder.save_replay(str(_options["replay"]))
+		print("tour: replay of %d frames saved to %s" % [recorder.replay.frame_count(), saved])
+		if saved.is_empty():
+			quit(1)
+			return
 	quit(0)
+
+
+## The scene's recorder, or a new unbounded one on its first entity.
+func _recorder_for(scene: Node) -> UltraReplayRecorder:
+	var found := scene.find_children("*", "UltraReplayRecorder", true, false)
+	if not found.is_empty():
+		var own := found[0] as UltraReplayRecorder
+		own.capacity = 0
+		return own
+	var entities := get_nodes_in_group(UltraEntity.GROUP)
+	if entities.is_empty() or not entities[0] is Node3D:
+		printerr("tour: no entity to record")
+		return null
+	var recorder := UltraReplayRecorder.new()
+	recorder.entity = entities[0] as Node3D
+	var skeletons := recorder.entity.find_children("*", "Skeleton3D", true, false)
+	recorder.skeleton = skeletons[0] as Skeleton3D if not skeletons.is_empty() else null
+	recorder.capacity = 0
+	scene.add_child(recorder)
+	return recorder
 
 
 ## Waits until [param count] more physics frames have fully run.
@@ -96,6 +125,8 @@ func _set_held(actions: Array) -> void:
 
 
 func _shot(scene_path: String, out_dir: String, step: Dictionary) -> void:
+	if DisplayServer.get_name() == "headless":
+		return  # Nothing is drawn headless (and frame_post_draw never comes): no picture.
 	await RenderingServer.frame_post_draw
 	var image := root.get_texture().get_image()
 	if image == null or image.is_empty():

@@ -120,3 +120,13 @@ func test_walk_and_run_presets_give_a_plausible_mid_step() -> void:
 	assert_gt(running.right_foot.y, walking.right_foot.y, "run lifts it higher")
 	assert_lt(absf(walking.left_foot.z), 0.36, "feet stay within half a step")
 	assert_lt(running.core_tilt, walking.core_tilt, "run leans further forward")
+
+
+func test_editing_a_damping_curves_inner_curve_notifies_the_animation() -> void:
+	var animation := _animation(0.1)
+	var bob := UltraDampingCurve.new()
+	bob.curve = _bump(0.03)
+	animation.core_y_offset_curve = bob
+	watch_signals(animation)
+	bob.curve.set_point_value(1, 0.05)
+	assert_signal_emitted(animation, "changed")

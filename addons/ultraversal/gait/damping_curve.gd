@@ -11,7 +11,11 @@ extends Resource
 ## The value over the gait (sampled at the step progress or the cycle, per channel).
 @export var curve: Curve:
 	set(value):
+		if curve != null and curve.changed.is_connected(emit_changed):
+			curve.changed.disconnect(emit_changed)
 		curve = value
+		if curve != null and not curve.changed.is_connected(emit_changed):
+			curve.changed.connect(emit_changed)
 		emit_changed()
 ## λ: how many times a second the distance to the curve's value halves (0: no damping).
 @export_range(0.0, 60.0, 0.1, "or_greater", "suffix:1/s") var smoothness := 20.0:
