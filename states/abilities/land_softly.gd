@@ -1,0 +1,13 @@
+@tool
+@icon("res://addons/ultraversal/icons/ability.svg")
+class_name ParkourLandSoftly
+extends UltraAbility
+## Lands softly (SPEC §8.9): crouch held at touch-down (LandingContact) of a landing that is not
+## excessive → LandingSoftly.
+
+
+func _component_physics_process(_delta: float) -> void:
+	var input := ParkourReceiveInput.of(self)
+	var contact := current_state as ParkourLandingContact
+	if contact != null and input != null and input.crouch_held and not contact.is_y_velocity_excessive:
+		queue_state_switch(ParkourLandingSoftly, QueuePolicy.OVERWRITE)

@@ -1,0 +1,15 @@
+@tool
+@icon("res://addons/ultraversal/icons/ability.svg")
+class_name ParkourMove
+extends UltraAbility
+## Starts moving: movement input while standing (Default) → Moving. Disabled, the player stays
+## where it stands.
+
+## Input below this length counts as none.
+@export_range(0.0, 1.0, 0.01) var dead_zone := 0.1
+
+
+func _component_physics_process(_delta: float) -> void:
+	var player := entity as UltraPlayer
+	if current_state is ParkourDefault and player.movement.length() > dead_zone:
+		queue_state_switch(ParkourMoving)

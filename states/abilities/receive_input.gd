@@ -1,0 +1,45 @@
+@tool
+@icon("res://addons/ultraversal/icons/ability.svg")
+class_name ParkourReceiveInput
+extends UltraAbility
+## Reads the player's input every physics frame, for the other components: the movement into
+## [member UltraPlayer.movement], the buttons into this ability's fields.
+##
+## Put it first among the abilities, so everything after it sees this frame's input. Disabled,
+## the player ignores the keyboard and the gamepad (movement zero, no buttons).
+
+## Jump was pressed this frame.
+var jump_pressed := false
+## Crouch is held.
+var crouch_held := false
+## Run is held.
+var run_held := false
+
+
+## The ReceiveInput ability of [param component]'s entity, or [code]null[/code].
+static func of(component: UltraComponent) -> ParkourReceiveInput:
+	return component.get_ability(ParkourReceiveInput) as ParkourReceiveInput
+
+
+func _component_physics_process(_delta: float) -> void:
+	var player := entity as UltraPlayer
+	if player == null:
+		return
+	player.movement = Input.get_vector(
+		UltraInputActions.MOVE_LEFT,
+		UltraInputActions.MOVE_RIGHT,
+		UltraInputActions.MOVE_BACK,
+		UltraInputActions.MOVE_FORWARD
+	)
+	jump_pressed = Input.is_action_just_pressed(UltraInputActions.JUMP)
+	crouch_held = Input.is_action_pressed(UltraInputActions.CROUCH)
+	run_held = Input.is_action_pressed(UltraInputActions.RUN)
+
+
+func _disabled() -> void:
+	jump_pressed = false
+	crouch_held = false
+	run_held = false
+	var player := entity as UltraPlayer
+	if player != null:
+		player.movement = Vector2.ZERO
