@@ -1,0 +1,98 @@
+@icon("res://addons/ultraversal/icons/player.svg")
+class_name ParkourPlayer
+extends UltraPlayer
+## The playable parkour player: an [UltraPlayer] with the mannequin, a first-person camera at the
+## eyes, a third-person orbit camera (toggle with [code]toggle_view[/code], V) and a small HUD.
+##
+## Its states and abilities (children under States and Abilities) do the moving; this script
+## only wires the parts together: the model's body-part transforms go to
+## [method UltraPlayer.set_body_slots] (the colliders follow them), the head animator carries
+## the first-person camera, and the orbit camera circles the body after the look.
+
+@export_group("Model")
+## The mannequin: its slots move the colliders, its head carries the first-person camera.
+@export var player_model: UltraPlayerModel
+@export_group("Cameras")
+## The camera at the eyes (the head animator moves it).
+@export var first_person_camera: Camera3D
+## The orbit camera of the third-person view.
+@export var third_person_camera: Camera3D
+## Whether the third-person view is on.
+@export var third_person := false:
+	set(value):
+		third_person = value
+		_apply_view()
+## The orbit camera's distance from the head, metres.
+@export_range(0.5, 10.0, 0.1, "suffix:m") var orbit_distance := 3.2
+## The height the orbit camera circles around, metres above the feet.
+@export_range(0.0, 3.0, 0.05, "suffix:m") var orbit_height := 1.5
+## Whether the cameras become current when the player is ready.
+@export var take_camera := true
+@export_group("HUD")
+## The label showing the state and the speed (optional).
+@export var hud_label: Label
+
+
+func _ready() -> void:
+	super()
+	UltraInputActions.ensure_registered()
+	if player_model != null:
+		player_model.slots_updated.connect(_publish_slots)
+		if player_model.head != null:
+			player_model.head.camera = first_person_camera
+	_apply_view()
+
+
+func _unhandled_input(event: InputEvent) -> void:
+	if event.is_action_pressed(UltraInputActions.TOGGLE_VIEW):
+		third_person = not third_person
+
+
+func _process(_delta: float) -> void:
+	if third_person and third_person_camera != null:
+		_place_orbit_camera()
+	if hud_label != null and hud_label.is_visible_in_tree():
+		hud_label.text = hud_text()
+
+
+## The HUD's text: the state, the speed and the view.
+func hud_text() -> String:
+	var server := get_node_or_null(^"/root/StateMachine") as UltraComponent.StateMachineScript
+	var state := null if server == null else server.get_current_state(self)
+	return (
+		"%s   %.1f m/s   %s view (V)"
+		% [
+			"-" if state == null else String(state.name),
+			velocity_h.length(),
+			"third-person" if third_person else "first-person"
+		]
+	)
+
+
+func _publish_slots() -> void:
+	var global := {}
+	for slot: int in player_model.slot_transforms:
+		global[slot] = player_model.get_slot_global_transform(slot as UltraModelAnimator.Slot)
+	set_body_slots(UltraPlayerColliderSet.to_body_space(self, global))
+
+
+func _place_orbit_camera() -> void:
+	var pivot := global_position + Vector3.UP * orbit_height
+	var turn := Basis(Vector3.UP, look_angle.x) * Basis(Vector3.RIGHT, look_angle.y)
+	var eye := pivot + turn * Vector3(0.0, 0.0, orbit_distance)
+	var query := PhysicsRayQueryParameters3D.create(pivot, eye, solid_ground_mask, [get_rid()])
+	var hit := get_world_3d().direct_space_state.intersect_ray(query)
+	if not hit.is_empty():
+		var point: Vector3 = hit["position"]
+		eye = point + (pivot - point).normalized() * 0.2
+	third_person_camera.global_transform = Transform3D(turn, eye)
+
+
+func _apply_view() -> void:
+	if not is_inside_tree() or not take_camera:
+		return
+	var camera_now := third_person_camera if third_person else first_person_camera
+	if camera_now != null:
+		camera_now.make_current()
+	if third_person and third_person_camera != null:
+		_place_orbit_camera()
