@@ -31,6 +31,8 @@ enum Phase { STARTING, MOVING, TURNING_AROUND, STOPPING }
 @export_range(0.0, 20.0, 0.05, "or_greater", "suffix:m/s") var grind_speed_threshold := 3.5
 ## Slower than this (m/s) when the input stops → Default at once.
 @export_range(0.0, 5.0, 0.01, "or_greater", "suffix:m/s") var step_stop_threshold := 0.5
+## The gait's least pace while stopping, m/s: the last step is finished at least this fast.
+@export_range(0.0, 5.0, 0.01, "or_greater", "suffix:m/s") var stopping_step_speed := 1.2
 @export_group("Floor")
 ## Floor rays start this far above the body's origin, metres.
 @export_range(0.0, 1.0, 0.01, "suffix:m") var floor_ray_up := 0.5
@@ -139,7 +141,7 @@ func _component_physics_process(delta: float) -> void:
 		Phase.STOPPING:
 			target_velocity = Vector2.ZERO
 			body.velocity_h = damp_vector2(body.velocity_h, Vector2.ZERO, configuration.deceleration_smoothness, delta)
-			if get_gait_state().stance_switch_count > _stop_steps or body.velocity_h.length() < step_stop_threshold * 0.5:
+			if get_gait_state().stance_switch_count > _stop_steps:
 				queue_state_switch(ParkourDefault)
 	if phase != Phase.MOVING:
 		lean = UltraDamping.damp(lean, 0.0, 8.0, delta)
@@ -193,7 +195,9 @@ func _animate(delta: float) -> void:
 	_gait.blend_weight = blend_weight
 	gait.queued_step_length = configuration.step_length_at(speed)
 	var forward := UltraPlayer.to_vector3(body.velocity_h).dot(body.direction_vector)
-	gait.advance_by_movement(speed, 1.0 if forward >= 0.0 else -1.0, delta)
+	# While stopping the step in progress is finished at no less than the stopping step's pace.
+	var pace := maxf(speed, stopping_step_speed) if phase == Phase.STOPPING else speed
+	gait.advance_by_movement(pace, 1.0 if forward >= 0.0 else -1.0, delta)
 	_gait.animate_torso(animator)
 	animator.set_target(UltraAnimationChannels.Channel.CORE_LEAN, lean)
 	var body_y := body.global_position.y + body.velocity_v * delta

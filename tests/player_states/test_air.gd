@@ -1,0 +1,74 @@
+extends PlayerStatesTest
+## Jumping, falling and the three landings.
+
+
+func _tower(height: float) -> void:
+	level.add_floor(Vector2(40, 40))
+	level.add_box(Vector3(3, height, 3), Vector3(0, height * 0.5, 0))
+
+
+func _walk_off(height: float) -> void:
+	await spawn(Vector3(0, height, 0.9), 10)
+	hold(&"move_forward")
+	var fell := await until_state("Falling", 120)
+	assert_true(fell, "walks off the edge")
+
+
+func test_jump_falls_lands_and_moves_on() -> void:
+	level.add_floor()
+	await spawn(Vector3.ZERO)
+	hold(&"move_forward")
+	await step_physics(30)
+	tap(&"jump")
+	await step_physics(1)
+	assert_eq(state(), "Jumping", "jump pressed while moving")
+	var peak: Array[float] = [player.global_position.y]
+	var moving_again := await step_until(
+		func() -> bool:
+			peak[0] = maxf(peak[0], player.global_position.y)
+			return states.size() >= 6,
+		120
+	)
+	assert_true(moving_again, "lands")
+	assert_true(
+		went_through(["Moving", "Jumping", "Falling", "LandingContact", "Moving"]),
+		"the sequence: %s" % [states]
+	)
+	assert_gt(peak[0], 0.8, "the jump went up")
+	assert_almost_eq(player.global_position.y, 0.0, 0.02, "back on the floor")
+	assert_no_engine_errors()
+
+
+func test_a_6_m_drop_lands_harshly_then_crouches() -> void:
+	_tower(6.0)
+	await _walk_off(6.0)
+	release_all()
+	var crouched := await until_state("Crouching", 240)
+	assert_true(crouched, "ends crouched")
+	assert_true(
+		went_through(["Falling", "LandingContact", "LandingHarshly", "Crouching"]),
+		"the sequence: %s" % [states]
+	)
+	assert_almost_eq(player.global_position.y, 0.0, 0.02, "on the floor")
+
+
+func test_a_2_m_drop_with_crouch_held_lands_softly() -> void:
+	_tower(2.0)
+	await _walk_off(2.0)
+	hold(&"crouch")
+	var soft := await until_state("LandingSoftly", 120)
+	assert_true(soft, "crouch held at touch-down: a soft landing (%s)" % [states])
+	release(&"crouch")
+	var moving := await until_state("Moving", 60)
+	assert_true(moving or state() == "Default", "goes on")
+	assert_true(went_through(["Falling", "LandingContact", "LandingSoftly"]), "%s" % [states])
+	assert_false(states.has("LandingHarshly"))
+
+
+func test_a_3_m_drop_waits_then_moves_on_without_a_harsh_landing() -> void:
+	_tower(3.0)
+	await _walk_off(3.0)
+	var moving := await step_until(func() -> bool: return states.size() >= 5, 180)
+	assert_true(moving, "lands")
+	assert_true(went_through(["Falling", "LandingContact", "Moving"]), "%s" % [states])
+	assert_false(states.has("LandingHarshly"), "below the critical speed")

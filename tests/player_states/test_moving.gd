@@ -1,0 +1,90 @@
+extends PlayerStatesTest
+## Moving: walking and running speeds, the gait blend, stopping, walls.
+
+var _phases: Array[int] = []
+
+
+func _moving() -> ParkourMoving:
+	return player.get_node("States/Moving") as ParkourMoving
+
+
+func test_walking_accelerates_to_the_walk_top_speed() -> void:
+	level.add_floor()
+	await spawn(Vector3.ZERO)
+	hold(&"move_forward")
+	await step_physics(90)
+	var walk := _moving().walk_configuration
+	assert_eq(state(), "Moving")
+	assert_almost_eq(player.velocity_h.length(), walk.top_speed, 0.05, "walk top speed")
+	assert_almost_eq(_moving().blend_weight, 0.0, 0.001, "walk animation")
+	assert_lt(player.global_position.z, -1.5, "went forward (−Z)")
+
+
+func test_running_reaches_run_speed_and_the_blend_follows_the_speed() -> void:
+	level.add_floor(Vector2(80, 80))
+	await spawn(Vector3.ZERO)
+	hold(&"move_forward")
+	hold(&"run")
+	var moving := _moving()
+	var saw_middle := false
+	for i in 150:
+		await step_physics(1)
+		if state() != "Moving" or moving.configuration == null:
+			continue
+		var speed := player.velocity_h.length()
+		var expected := UltraGaitHelper.blend_for_speed(
+			speed, moving.walk_configuration.top_speed, moving.run_configuration.top_speed
+		)
+		assert_almost_eq(moving.blend_weight, expected, 0.05, "blend follows the speed")
+		if moving.blend_weight > 0.2 and moving.blend_weight < 0.8:
+			saw_middle = true
+	assert_almost_eq(player.velocity_h.length(), moving.run_configuration.top_speed, 0.1, "run")
+	assert_almost_eq(moving.blend_weight, 1.0, 0.01, "run animation")
+	assert_true(saw_middle, "walk and run blend on the way")
+
+
+func test_stopping_from_a_run_grinds() -> void:
+	level.add_floor(Vector2(80, 80))
+	await spawn(Vector3.ZERO)
+	hold(&"move_forward")
+	hold(&"run")
+	await step_physics(120)
+	release_all()
+	var stopped := await until_state("Default", 240)
+	assert_true(stopped, "comes to a stop")
+	assert_true(went_through(["Moving", "Grinding", "Default"]), "through Grinding: %s" % [states])
+	assert_lt(player.velocity_h.length(), 0.3)
+	assert_no_engine_errors()
+
+
+func test_stopping_from_a_walk_takes_a_step_then_stands() -> void:
+	level.add_floor()
+	await spawn(Vector3.ZERO)
+	hold(&"move_forward")
+	await step_physics(60)
+	var gait := _moving().get_gait_state()
+	release(&"move_forward")
+	await step_physics(1)
+	assert_eq(_moving().phase, ParkourMoving.Phase.STOPPING, "the stopping phase")
+	var steps := gait.stance_switch_count
+	var stopped := await until_state("Default", 120)
+	assert_true(stopped, "stands")
+	assert_eq(gait.stance_switch_count, steps + 1, "after one step")
+	assert_false(states.has("Grinding"), "a walk does not grind")
+
+
+func test_walking_into_a_wall_neither_tunnels_nor_jitters() -> void:
+	level.add_floor()
+	level.add_box(Vector3(4, 3, 0.4), Vector3(0, 1.5, -2.2))
+	await spawn(Vector3.ZERO)
+	hold(&"move_forward")
+	hold(&"run")
+	var positions: Array[Vector3] = []
+	for i in 180:
+		await step_physics(1)
+		assert_gt(player.global_position.z, -2.0 + 0.29, "never inside the wall")
+		positions.append(player.global_position)
+	var last := positions[positions.size() - 1]
+	for i in range(positions.size() - 30, positions.size()):
+		assert_vector3_near(positions[i], last, 0.002, "at rest against the wall")
+	assert_no_engine_errors()
