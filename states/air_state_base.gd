@@ -27,7 +27,9 @@ func _enter() -> void:
 ## Steps the horizontal velocity: base damps, input steers.
 func apply_air_control(delta: float) -> void:
 	var body := player
-	base_velocity_h = damp_vector2(base_velocity_h, Vector2.ZERO, horizontal_velocity_damping, delta)
+	base_velocity_h = damp_vector2(
+		base_velocity_h, Vector2.ZERO, horizontal_velocity_damping, delta
+	)
 	body.velocity_h = base_velocity_h + body.movement_to_velocity() * movement_manipulation_factor
 
 

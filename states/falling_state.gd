@@ -36,7 +36,9 @@ func _component_physics_process(delta: float) -> void:
 	body.velocity_v = maxf(body.velocity_v + gravity * delta, max_y_velocity)
 	var ticks := float(Engine.physics_ticks_per_second)
 	var end_y := body.velocity_v / ticks - 0.025
-	var matrix := body.floor_matrix(stance_width, floor_ray_cast_start_y_offset, end_y, max_floor_angle)
+	var matrix := body.floor_matrix(
+		stance_width, floor_ray_cast_start_y_offset, end_y, max_floor_angle
+	)
 	if matrix.can_stand:
 		landing_floor = matrix
 		landing_velocity = body.velocity

@@ -42,7 +42,9 @@ var looking_back := false
 
 func _enter() -> void:
 	var body := player
-	move_direction = body.velocity_h.normalized() if body.velocity_h.length() > 0.01 else Vector2(0.0, -1.0)
+	move_direction = (
+		body.velocity_h.normalized() if body.velocity_h.length() > 0.01 else Vector2(0.0, -1.0)
+	)
 	enter_body_yaw = body.body_y_rotation
 	var move_yaw := atan2(-move_direction.x, -move_direction.y)
 	var look_offset := angle_difference(move_yaw, body.look_angle.x)
@@ -55,15 +57,29 @@ func _component_physics_process(delta: float) -> void:
 	var body := player
 	if body.movement.length() > 0.1:
 		queue_state_switch(ParkourMoving)
-	var centre := cast_floor(body.global_position + UltraPlayer.to_vector3(body.velocity_h) * delta, foot_ray_cast_v_range.x, -foot_ray_cast_v_range.y, "grinding/floor", max_slope_angle)
+	var centre := cast_floor(
+		body.global_position + UltraPlayer.to_vector3(body.velocity_h) * delta,
+		foot_ray_cast_v_range.x,
+		-foot_ray_cast_v_range.y,
+		"grinding/floor",
+		max_slope_angle
+	)
 	if not centre.hit:
 		body.velocity_v = 0.0
 		queue_state_switch(ParkourFalling)
 		return
 	var along := UltraPlayer.to_vector3(move_direction)
-	var slope := asin(clampf(-Vector2(centre.normal.x, centre.normal.z).dot(move_direction), -1.0, 1.0))
-	var factor := 1.0 if slope_speed_adjustment_curve == null else maxf(slope_speed_adjustment_curve.sample(rad_to_deg(slope)), 0.0)
-	body.velocity_h = damp_vector2(body.velocity_h, Vector2.ZERO, velocity_smoothness * factor, delta)
+	var slope := asin(
+		clampf(-Vector2(centre.normal.x, centre.normal.z).dot(move_direction), -1.0, 1.0)
+	)
+	var factor := (
+		1.0
+		if slope_speed_adjustment_curve == null
+		else maxf(slope_speed_adjustment_curve.sample(rad_to_deg(slope)), 0.0)
+	)
+	body.velocity_h = damp_vector2(
+		body.velocity_h, Vector2.ZERO, velocity_smoothness * factor, delta
+	)
 	body.velocity_v = velocity_to_height(centre.point.y, delta)
 	var speed := body.velocity_h.length()
 	if speed < stop_speed:
@@ -72,30 +88,55 @@ func _component_physics_process(delta: float) -> void:
 	var side_sign := 1.0 if right_foot_leads else -1.0
 	var move_yaw := atan2(-move_direction.x, -move_direction.y)
 	var skid_yaw := move_yaw + side_sign * deg_to_rad(50.0) + (PI if looking_back else 0.0)
-	body.body_y_rotation = wrapf(UltraDamping.damp_angle(body.body_y_rotation, skid_yaw, 10.0, delta), -PI, PI)
+	body.body_y_rotation = wrapf(
+		UltraDamping.damp_angle(body.body_y_rotation, skid_yaw, 10.0, delta), -PI, PI
+	)
 	if animator == null:
 		return
 	var right := Vector3(-along.z, 0.0, along.x)
 	var origin := body.global_position + body.velocity * delta
 	var lead := origin + along * foot_spread.x + right * 0.12 * side_sign
 	var trail := origin - along * foot_spread.y - right * 0.12 * side_sign
-	var lead_cast := cast_floor(lead, foot_ray_cast_v_range.x, -foot_ray_cast_v_range.y, "grinding/lead_foot", max_slope_angle)
-	var trail_cast := cast_floor(trail, foot_ray_cast_v_range.x, -foot_ray_cast_v_range.y, "grinding/trail_foot", max_slope_angle)
+	var lead_cast := cast_floor(
+		lead,
+		foot_ray_cast_v_range.x,
+		-foot_ray_cast_v_range.y,
+		"grinding/lead_foot",
+		max_slope_angle
+	)
+	var trail_cast := cast_floor(
+		trail,
+		foot_ray_cast_v_range.x,
+		-foot_ray_cast_v_range.y,
+		"grinding/trail_foot",
+		max_slope_angle
+	)
 	lead.y = (lead_cast.point.y if lead_cast.hit else centre.point.y) + ankle_height
 	trail.y = (trail_cast.point.y if trail_cast.hit else centre.point.y) + ankle_height
 	var channel := UltraAnimationChannels.Channel
-	animator.set_target(channel.RIGHT_FOOT_POSITION if right_foot_leads else channel.LEFT_FOOT_POSITION, lead)
-	animator.set_target(channel.LEFT_FOOT_POSITION if right_foot_leads else channel.RIGHT_FOOT_POSITION, trail)
+	animator.set_target(
+		channel.RIGHT_FOOT_POSITION if right_foot_leads else channel.LEFT_FOOT_POSITION, lead
+	)
+	animator.set_target(
+		channel.LEFT_FOOT_POSITION if right_foot_leads else channel.RIGHT_FOOT_POSITION, trail
+	)
 	var frame := Transform3D(Basis(Vector3.UP, body.body_y_rotation), origin)
 	animator.set_target(channel.LEFT_HAND_POSITION, frame * Vector3(-0.45, 1.1, -0.05))
 	animator.set_target(channel.RIGHT_HAND_POSITION, frame * Vector3(0.45, 1.1, -0.05))
-	var z_offset := lerpf(body_z_offset_range.x, body_z_offset_range.y, clampf(speed / body_z_offset_speed, 0.0, 1.0))
+	var z_offset := lerpf(
+		body_z_offset_range.x, body_z_offset_range.y, clampf(speed / body_z_offset_speed, 0.0, 1.0)
+	)
 	animator.set_target(channel.CORE_Z_OFFSET, z_offset)
 
 
 func get_debug_text() -> Array[String]:
 	var lines := super()
-	lines.append("%s foot leads%s" % ["right" if right_foot_leads else "left", ", looking back" if looking_back else ""])
+	lines.append(
+		(
+			"%s foot leads%s"
+			% ["right" if right_foot_leads else "left", ", looking back" if looking_back else ""]
+		)
+	)
 	return lines
 
 

@@ -20,7 +20,10 @@ func _enter() -> void:
 	super()
 	var body := player
 	var wished := body.movement_to_velocity()
-	if not wished.is_zero_approx() and body.movement_to_velocity_scalar() >= forward_boost_threshold:
+	if (
+		not wished.is_zero_approx()
+		and body.movement_to_velocity_scalar() >= forward_boost_threshold
+	):
 		base_velocity_h += wished.normalized() * forward_boost
 	body.velocity_v = jump_strength
 

@@ -57,7 +57,9 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func get_debug_text() -> Array[String]:
-	return ["landing %.2f m/s%s" % [landing_speed, " (excessive)" if is_y_velocity_excessive else ""]]
+	return [
+		"landing %.2f m/s%s" % [landing_speed, " (excessive)" if is_y_velocity_excessive else ""]
+	]
 
 
 func _required_helpers() -> Array[Script]:

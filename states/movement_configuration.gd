@@ -45,7 +45,8 @@ extends Resource
 		emit_changed()
 @export_group("Turning around")
 ## The least speed at which reversing the input turns around (a brake) instead of steering.
-@export_range(0.0, 20.0, 0.05, "or_greater", "suffix:m/s") var turn_around_enter_speed_threshold := 2.5:
+@export_range(0.0, 20.0, 0.05, "or_greater", "suffix:m/s")
+var turn_around_enter_speed_threshold := 2.5:
 	set(value):
 		turn_around_enter_speed_threshold = value
 		emit_changed()

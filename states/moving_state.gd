@@ -115,32 +115,48 @@ func _component_physics_process(delta: float) -> void:
 		phase = Phase.MOVING
 	match phase:
 		Phase.STARTING:
-			phase_speed += (configuration.acceleration_speed + phase_speed * configuration.acceleration_factor) * delta
+			phase_speed += (
+				(configuration.acceleration_speed + phase_speed * configuration.acceleration_factor)
+				* delta
+			)
 			if phase_speed >= top:
 				phase_speed = top
 				phase = Phase.MOVING
 			body.velocity_h = wished.normalized() * phase_speed
 		Phase.MOVING:
 			target_velocity = wished * configuration.top_speed_on_slope(slope_angle)
-			if speed > configuration.turn_around_enter_speed_threshold and body.velocity_h.normalized().dot(target_velocity.normalized()) < -0.5:
+			if (
+				speed > configuration.turn_around_enter_speed_threshold
+				and body.velocity_h.normalized().dot(target_velocity.normalized()) < -0.5
+			):
 				phase = Phase.TURNING_AROUND
 				turn_initial_velocity = body.velocity_h
 				turn_time_elapsed = 0.0
 			else:
 				var before := body.velocity_h
-				body.velocity_h = damp_vector2(before, target_velocity, configuration.velocity_vector_smoothness, delta)
+				body.velocity_h = damp_vector2(
+					before, target_velocity, configuration.velocity_vector_smoothness, delta
+				)
 				var turn := before.cross(body.velocity_h) / maxf(delta, 0.0001)
-				lean = UltraDamping.damp(lean, clampf(-turn * configuration.lean_factor * 0.1, -0.4, 0.4), 8.0, delta)
+				lean = UltraDamping.damp(
+					lean, clampf(-turn * configuration.lean_factor * 0.1, -0.4, 0.4), 8.0, delta
+				)
 		Phase.TURNING_AROUND:
 			turn_time_elapsed += delta
-			var t := 1.0 if configuration.turn_around_duration <= 0.0 else turn_time_elapsed / configuration.turn_around_duration
+			var t := (
+				1.0
+				if configuration.turn_around_duration <= 0.0
+				else turn_time_elapsed / configuration.turn_around_duration
+			)
 			body.velocity_h = turn_initial_velocity.lerp(Vector2.ZERO, clampf(t, 0.0, 1.0))
 			if t >= 1.0:
 				phase = Phase.STARTING
 				phase_speed = configuration.turn_around_exit_speed
 		Phase.STOPPING:
 			target_velocity = Vector2.ZERO
-			body.velocity_h = damp_vector2(body.velocity_h, Vector2.ZERO, configuration.deceleration_smoothness, delta)
+			body.velocity_h = damp_vector2(
+				body.velocity_h, Vector2.ZERO, configuration.deceleration_smoothness, delta
+			)
 			if get_gait_state().stance_switch_count > _stop_steps:
 				queue_state_switch(ParkourDefault)
 	if phase != Phase.MOVING:
@@ -180,7 +196,9 @@ func _turn_body(delta: float) -> void:
 	var yaw := atan2(-v.x, -v.y)
 	if body.movement.y < -0.3:
 		yaw += PI
-	body.body_y_rotation = wrapf(UltraDamping.damp_angle(body.body_y_rotation, yaw, body_turn_smoothness, delta), -PI, PI)
+	body.body_y_rotation = wrapf(
+		UltraDamping.damp_angle(body.body_y_rotation, yaw, body_turn_smoothness, delta), -PI, PI
+	)
 
 
 func _animate(delta: float) -> void:
@@ -201,13 +219,26 @@ func _animate(delta: float) -> void:
 	_gait.animate_torso(animator)
 	animator.set_target(UltraAnimationChannels.Channel.CORE_LEAN, lean)
 	var body_y := body.global_position.y + body.velocity_v * delta
-	var frame := Transform3D(body.body_transform.basis, body.global_position + body.velocity * delta)
+	var frame := Transform3D(
+		body.body_transform.basis, body.global_position + body.velocity * delta
+	)
 	var pose := _gait.pose
-	var left := cast_floor(frame * Vector3(pose.left_foot.x, 0.0, pose.left_foot.z), floor_ray_up, snap_down, "moving/left_foot", max_floor_angle)
-	var right := cast_floor(frame * Vector3(pose.right_foot.x, 0.0, pose.right_foot.z), floor_ray_up, snap_down, "moving/right_foot", max_floor_angle)
+	var left := cast_floor(
+		frame * Vector3(pose.left_foot.x, 0.0, pose.left_foot.z),
+		floor_ray_up,
+		snap_down,
+		"moving/left_foot",
+		max_floor_angle
+	)
+	var right := cast_floor(
+		frame * Vector3(pose.right_foot.x, 0.0, pose.right_foot.z),
+		floor_ray_up,
+		snap_down,
+		"moving/right_foot",
+		max_floor_angle
+	)
 	var ground := Vector2(
-		left.point.y - body_y if left.hit else 0.0,
-		right.point.y - body_y if right.hit else 0.0
+		left.point.y - body_y if left.hit else 0.0, right.point.y - body_y if right.hit else 0.0
 	)
 	_gait.animate_feet(animator, ground)
 	_gait.animate_hands(animator)
@@ -215,7 +246,12 @@ func _animate(delta: float) -> void:
 
 func get_debug_text() -> Array[String]:
 	var lines := super()
-	lines.append("phase %s, blend %.2f, slope %.1f°" % [Phase.keys()[phase], blend_weight, rad_to_deg(slope_angle)])
+	lines.append(
+		(
+			"phase %s, blend %.2f, slope %.1f°"
+			% [Phase.keys()[phase], blend_weight, rad_to_deg(slope_angle)]
+		)
+	)
 	return lines
 
 

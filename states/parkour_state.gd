@@ -49,7 +49,9 @@ func velocity_to_height(y: float, delta: float) -> float:
 
 
 ## [param current] damped towards [param target] ([UltraDamping]: λ halvings per second).
-static func damp_vector2(current: Vector2, target: Vector2, smoothness: float, delta: float) -> Vector2:
+static func damp_vector2(
+	current: Vector2, target: Vector2, smoothness: float, delta: float
+) -> Vector2:
 	return current.lerp(target, UltraDamping.weight(delta, smoothness))
 
 
@@ -75,7 +77,9 @@ func _get_configuration_warnings() -> PackedStringArray:
 	var warnings := super()
 	var entity_node := UltraEntity.find_above(self)
 	if entity_node != null and not entity_node is UltraPlayer:
-		warnings.append("Parkour states move an UltraPlayer: the entity is a %s." % entity_node.get_class())
+		warnings.append(
+			"Parkour states move an UltraPlayer: the entity is a %s." % entity_node.get_class()
+		)
 	for script in _required_helpers():
 		var found := false
 		for child in get_children():

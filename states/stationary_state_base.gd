@@ -62,8 +62,12 @@ func _component_physics_process(delta: float) -> void:
 	if animator != null:
 		animator.set_ground_adjustment(floor.core_y_offset_adjustment)
 		var lift := Vector3.UP * ankle_height
-		animator.set_target(UltraAnimationChannels.Channel.LEFT_FOOT_POSITION, floor.left_foot + lift)
-		animator.set_target(UltraAnimationChannels.Channel.RIGHT_FOOT_POSITION, floor.right_foot + lift)
+		animator.set_target(
+			UltraAnimationChannels.Channel.LEFT_FOOT_POSITION, floor.left_foot + lift
+		)
+		animator.set_target(
+			UltraAnimationChannels.Channel.RIGHT_FOOT_POSITION, floor.right_foot + lift
+		)
 
 
 func get_debug_text() -> Array[String]:

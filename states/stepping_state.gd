@@ -24,7 +24,8 @@ extends ParkourState
 ## The body's progress along the path over the step's progress (both 0 → 1).
 @export var step_curve: Curve
 ## Without input at the end, the horizontal speed is clamped to this, m/s.
-@export_range(0.0, 10.0, 0.05, "or_greater", "suffix:m/s") var exit_speed_limit_when_movement_is_zero := 0.5
+@export_range(0.0, 10.0, 0.05, "or_greater", "suffix:m/s")
+var exit_speed_limit_when_movement_is_zero := 0.5
 
 ## Where the step started (global).
 var start_position := Vector3.ZERO
@@ -47,12 +48,16 @@ func _component_ready() -> void:
 func _enter() -> void:
 	var body := player
 	start_position = body.global_position
-	target_position = start_position if stepping_data == null else stepping_data.nearest_target(start_position)
+	target_position = (
+		start_position if stepping_data == null else stepping_data.nearest_target(start_position)
+	)
 	carried_velocity_h = body.velocity_h
 	var v := carried_velocity_h.length()
 	var walk_top := walk_configuration.top_speed if walk_configuration != null else 1.0
 	var run_top := run_configuration.top_speed if run_configuration != null else walk_top + 1.0
-	var duration := lerpf(duration_range.x, duration_range.y, clampf(inverse_lerp(run_top, walk_top, v), 0.0, 1.0))
+	var duration := lerpf(
+		duration_range.x, duration_range.y, clampf(inverse_lerp(run_top, walk_top, v), 0.0, 1.0)
+	)
 	if time != null:
 		time.restart(duration)
 	var gait := _gait.get_gait_state() if _gait != null else UltraGaitState.new()
@@ -60,7 +65,9 @@ func _enter() -> void:
 	# phase true: the left foot stands and the right one swings.
 	stepping_foot_is_left = not gait.phase if forward else gait.phase
 	var channels := UltraAnimationChannels.for_node(body)
-	_planted = channels.right_foot_position if stepping_foot_is_left else channels.left_foot_position
+	_planted = (
+		channels.right_foot_position if stepping_foot_is_left else channels.left_foot_position
+	)
 	body.velocity = Vector3.ZERO
 
 
@@ -76,7 +83,10 @@ func _component_physics_process(delta: float) -> void:
 		_gait.sample()
 		var side := -1.0 if stepping_foot_is_left else 1.0
 		var lift := sin(t * PI) * 0.12
-		var foot := target_position + body.rotate_vector_with_body(Vector3(side * 0.1, _gait.ankle_height + lift, 0.0))
+		var foot := (
+			target_position
+			+ body.rotate_vector_with_body(Vector3(side * 0.1, _gait.ankle_height + lift, 0.0))
+		)
 		var left := foot if stepping_foot_is_left else _planted
 		var right := _planted if stepping_foot_is_left else foot
 		animator.set_target(UltraAnimationChannels.Channel.LEFT_FOOT_POSITION, left)
@@ -87,12 +97,19 @@ func _component_physics_process(delta: float) -> void:
 			body.velocity_h = carried_velocity_h
 			queue_state_switch(ParkourMoving)
 		else:
-			body.velocity_h = carried_velocity_h.limit_length(exit_speed_limit_when_movement_is_zero)
+			body.velocity_h = carried_velocity_h.limit_length(
+				exit_speed_limit_when_movement_is_zero
+			)
 			queue_state_switch(ParkourDefault)
 
 
 func get_debug_text() -> Array[String]:
-	return ["step %s → %s (%s foot)" % [start_position, target_position, "left" if stepping_foot_is_left else "right"]]
+	return [
+		(
+			"step %s → %s (%s foot)"
+			% [start_position, target_position, "left" if stepping_foot_is_left else "right"]
+		)
+	]
 
 
 func _required_helpers() -> Array[Script]:

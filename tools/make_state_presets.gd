@@ -313,7 +313,9 @@ func _ls(inner: UltraVector3Driver) -> UltraVector3LocalSpaceTransformer:
 	return driver
 
 
-func _fti(inner: UltraVector3Driver, duration: float = 0.25) -> UltraVector3FixedTimeInterpolationDriver:
+func _fti(
+	inner: UltraVector3Driver, duration: float = 0.25
+) -> UltraVector3FixedTimeInterpolationDriver:
 	var driver := UltraVector3FixedTimeInterpolationDriver.new()
 	driver.inner = inner
 	driver.duration = duration

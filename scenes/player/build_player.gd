@@ -3,7 +3,8 @@ extends SceneTree
 ## (each with its helpers and driver preset), the mannequin, the cameras, the replay recorder
 ## and the HUD.
 ##
-## Run once to (re)create it: [code]tools/godot.sh --headless -s scenes/player/build_player.gd[/code].
+## Run once to (re)create it:
+## [code]tools/godot.sh --headless -s scenes/player/build_player.gd[/code].
 ## After that the scene is the source: edit it in the editor.
 
 const OUT := "res://scenes/player/player.tscn"
@@ -17,6 +18,7 @@ const STANDING := "res://scenes/player/standing_colliders.tres"
 const CROUCHED := "res://scenes/player/crouched_colliders.tres"
 
 var _root: ParkourPlayer
+var _shared_rotation: UltraNaturalBodyRotationConfig
 
 
 func _init() -> void:
@@ -73,10 +75,14 @@ func _build() -> ParkourPlayer:
 	var states := _add(_root, Node.new(), "States")
 	var default_state := _state(states, ParkourDefault.new(), "Default", ["physics", "rotation"])
 	default_state.initial_state = true
-	var moving := _state(states, ParkourMoving.new(), "Moving", ["gait", "physics"]) as ParkourMoving
+	var moving := (
+		_state(states, ParkourMoving.new(), "Moving", ["gait", "physics"]) as ParkourMoving
+	)
 	moving.walk_configuration = load(WALK_CONFIG) as ParkourMovementConfiguration
 	moving.run_configuration = load(RUN_CONFIG) as ParkourMovementConfiguration
-	var stepping := _state(states, ParkourStepping.new(), "Stepping", ["time", "gait"]) as ParkourStepping
+	var stepping := (
+		_state(states, ParkourStepping.new(), "Stepping", ["time", "gait"]) as ParkourStepping
+	)
 	stepping.stepping_data = stepping_data
 	stepping.walk_configuration = moving.walk_configuration
 	stepping.run_configuration = moving.run_configuration
@@ -87,12 +93,18 @@ func _build() -> ParkourPlayer:
 	_state(states, ParkourLandingContact.new(), "LandingContact", ["time"])
 	var harsh := _state(states, ParkourLandingHarshly.new(), "LandingHarshly", ["time"], CROUCHED)
 	(harsh.get_node("TimeDuration") as UltraTimeDurationHelper).duration = 0.6
-	var soft := _state(states, ParkourLandingSoftly.new(), "LandingSoftly", ["time"]) as ParkourLandingSoftly
+	var soft := (
+		_state(states, ParkourLandingSoftly.new(), "LandingSoftly", ["time"])
+		as ParkourLandingSoftly
+	)
 	(soft.get_node("TimeDuration") as UltraTimeDurationHelper).duration = 0.45
 	soft.body_movement_curve = _curve([[0.0, 0.0], [0.6, 0.45], [1.0, 0.6]])
 	_state(states, ParkourCrouching.new(), "Crouching", ["physics", "rotation", "crouch"], CROUCHED)
 
-	var model := (load(MANNEQUIN) as PackedScene).instantiate(PackedScene.GEN_EDIT_STATE_INSTANCE) as UltraPlayerModel
+	var model := (
+		(load(MANNEQUIN) as PackedScene).instantiate(PackedScene.GEN_EDIT_STATE_INSTANCE)
+		as UltraPlayerModel
+	)
 	model.name = "Model"
 	_root.add_child(model)
 	model.owner = _root
@@ -123,7 +135,13 @@ func _build() -> ParkourPlayer:
 
 
 ## Adds a state with its helpers, in the order their slots must run.
-func _state(parent: Node, state: ParkourState, state_name: String, kinds: Array[String], colliders: String = STANDING) -> ParkourState:
+func _state(
+	parent: Node,
+	state: ParkourState,
+	state_name: String,
+	kinds: Array[String],
+	colliders: String = STANDING
+) -> ParkourState:
 	_add(parent, state, state_name)
 	if "time" in kinds:
 		_add(state, UltraTimeDurationHelper.new(), "TimeDuration")
@@ -136,7 +154,10 @@ func _state(parent: Node, state: ParkourState, state_name: String, kinds: Array[
 		_add(state, UltraPhysicsHelper.new(), "Physics")
 	_add(state, UltraRecordPlayerPropertiesHelper.new(), "RecordProperties")
 	if "rotation" in kinds:
-		var rotation := _add(state, UltraNaturalBodyRotationHelper.new(), "BodyRotation") as UltraNaturalBodyRotationHelper
+		var rotation := (
+			_add(state, UltraNaturalBodyRotationHelper.new(), "BodyRotation")
+			as UltraNaturalBodyRotationHelper
+		)
 		rotation.config = _rotation_config()
 	if "crouch" in kinds:
 		var crouch := _add(state, UltraCrouchingHelper.new(), "Crouching") as UltraCrouchingHelper
@@ -145,14 +166,15 @@ func _state(parent: Node, state: ParkourState, state_name: String, kinds: Array[
 		crouch.stand_up_check_shape = sphere
 		crouch.stand_up_check_transform = Transform3D(Basis.IDENTITY, Vector3(0.0, 0.9, 0.0))
 		crouch.stand_up_check_motion = Vector3(0.0, 0.62, 0.0)
-	var collider_helper := _add(state, UltraCollidersHelper.new(), "Colliders") as UltraCollidersHelper
+	var collider_helper := (
+		_add(state, UltraCollidersHelper.new(), "Colliders") as UltraCollidersHelper
+	)
 	collider_helper.collider_set = load(colliders) as UltraPlayerColliderSet
 	var animator := _add(state, UltraAnimatorHelper.new(), "Animator") as UltraAnimatorHelper
-	animator.driver_layer = load(PRESETS + state_name.to_snake_case() + ".tres") as UltraDriverLayerBase
+	animator.driver_layer = (
+		load(PRESETS + state_name.to_snake_case() + ".tres") as UltraDriverLayerBase
+	)
 	return state
-
-
-var _shared_rotation: UltraNaturalBodyRotationConfig
 
 
 func _rotation_config() -> UltraNaturalBodyRotationConfig:

@@ -39,7 +39,9 @@ func _component_physics_process(_delta: float) -> void:
 	var direction := velocity / speed
 	var probe := player.global_position + direction * maxf(reach, speed * look_ahead_time)
 	var top := probe + Vector3.UP * (max_step_height + 0.05)
-	var cast := player.ray_cast(top, probe + Vector3.UP * (min_step_height * 0.5), false, true, "detect_step/top")
+	var cast := player.ray_cast(
+		top, probe + Vector3.UP * (min_step_height * 0.5), false, true, "detect_step/top"
+	)
 	if not cast.hit or cast.inside or not cast.is_within_steepness(max_surface_angle):
 		return
 	var rise := cast.point.y - player.global_position.y

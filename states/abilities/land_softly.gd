@@ -9,5 +9,10 @@ extends UltraAbility
 func _component_physics_process(_delta: float) -> void:
 	var input := ParkourReceiveInput.of(self)
 	var contact := current_state as ParkourLandingContact
-	if contact != null and input != null and input.crouch_held and not contact.is_y_velocity_excessive:
+	if (
+		contact != null
+		and input != null
+		and input.crouch_held
+		and not contact.is_y_velocity_excessive
+	):
 		queue_state_switch(ParkourLandingSoftly, QueuePolicy.OVERWRITE)

@@ -41,7 +41,12 @@ func _unhandled_input(event: InputEvent) -> void:
 		var y_sign := 1.0 if invert_y else -1.0
 		turn(-motion.relative.x * mouse_sensitivity, y_sign * motion.relative.y * mouse_sensitivity)
 	var button := event as InputEventMouseButton
-	if capture_on_click and button != null and button.pressed and button.button_index == MOUSE_BUTTON_LEFT:
+	if (
+		capture_on_click
+		and button != null
+		and button.pressed
+		and button.button_index == MOUSE_BUTTON_LEFT
+	):
 		Input.mouse_mode = Input.MOUSE_MODE_CAPTURED
 	if event.is_action_pressed(&"ui_cancel"):
 		Input.mouse_mode = Input.MOUSE_MODE_VISIBLE

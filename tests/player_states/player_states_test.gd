@@ -109,7 +109,9 @@ func assert_all_finite(message: String = "") -> void:
 	var channels := UltraAnimationChannels.for_node(player).to_dictionary()
 	for channel_name: String in channels:
 		var value: Variant = channels[channel_name]
-		var finite := (value as Vector3).is_finite() if value is Vector3 else is_finite(value as float)
+		var finite := (
+			(value as Vector3).is_finite() if value is Vector3 else is_finite(value as float)
+		)
 		assert_true(finite, _join(message, "channel %s finite" % channel_name))
 
 
