@@ -31,6 +31,10 @@ extends UltraPlayer
 @export_group("HUD")
 ## The label showing the state and the speed (optional).
 @export var hud_label: Label
+## How many times a second the HUD's text is refreshed.
+@export_range(1.0, 60.0, 1.0, "suffix:Hz") var hud_rate := 10.0
+
+var _hud_wait := 0.0
 
 
 func _ready() -> void:
@@ -48,10 +52,12 @@ func _unhandled_input(event: InputEvent) -> void:
 		third_person = not third_person
 
 
-func _process(_delta: float) -> void:
+func _process(delta: float) -> void:
 	if third_person and third_person_camera != null:
 		_place_orbit_camera()
-	if hud_label != null and hud_label.is_visible_in_tree():
+	_hud_wait -= delta
+	if hud_label != null and _hud_wait <= 0.0 and hud_label.is_visible_in_tree():
+		_hud_wait = 1.0 / hud_rate
 		hud_label.text = hud_text()
 
 

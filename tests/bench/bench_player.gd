@@ -1,0 +1,61 @@
+extends SceneTree
+## Benchmark of the whole player: state logic, abilities, casts, physics and animation.
+##
+## Prints [code]BENCH <name> <value> <unit>[/code] lines (and [code]#[/code] notes):
+## [br]- [code]player_frame[/code]: one full player frame, microseconds: the frame time with
+## [constant CROWD] running players minus the frame time of the same level without players,
+## divided by [constant CROWD] (the players are apart and do not collide with each other).
+## [br]- [code]players_per_tick[/code]: how many such players fit in a 16.6 ms frame (no
+## rendering).
+## [br]The players run forward on a wide floor with the real player scene (the skeleton
+## modifiers, the IK and the colliders included). Each figure is the best of [constant ROUNDS].
+## Run: [code]make bench[/code].
+
+const PLAYER := preload("res://scenes/player/player.tscn")
+const CROWD := 24
+const FRAMES := 120
+const WARMUP_FRAMES := 20
+const ROUNDS := 3
+const FRAME_BUDGET_USEC := 16600.0
+
+
+func _initialize() -> void:
+	_run.call_deferred()
+
+
+func _run() -> void:
+	print("# Godot %s, %s" % [Engine.get_version_info()["string"], OS.get_processor_name()])
+	UltraInputActions.ensure_registered()
+	var best := INF
+	for round in ROUNDS:
+		var empty := await _frame_usec(0)
+		var crowd := await _frame_usec(CROWD)
+		best = minf(best, maxf(crowd - empty, 0.0) / CROWD)
+	print("BENCH player_frame %.1f us" % best)
+	print("BENCH players_per_tick %d players" % floori(FRAME_BUDGET_USEC / maxf(best, 1.0)))
+	quit()
+
+
+## The mean frame time, microseconds, of a level with [param count] running players.
+func _frame_usec(count: int) -> float:
+	var level := Node3D.new()
+	root.add_child(level)
+	UltraLevelGeometry.flat_floor(level, Vector2(400.0, 400.0))
+	for i in count:
+		var player := PLAYER.instantiate() as ParkourPlayer
+		player.take_camera = false
+		player.position = Vector3((i - count * 0.5) * 3.0, 0.0, 150.0)
+		level.add_child(player)
+	Input.action_press(UltraInputActions.MOVE_FORWARD)
+	Input.action_press(UltraInputActions.RUN)
+	for i in WARMUP_FRAMES:
+		await physics_frame
+	var start := Time.get_ticks_usec()
+	for i in FRAMES:
+		await process_frame
+	var elapsed := Time.get_ticks_usec() - start
+	Input.action_release(UltraInputActions.MOVE_FORWARD)
+	Input.action_release(UltraInputActions.RUN)
+	root.remove_child(level)
+	level.free()
+	return float(elapsed) / FRAMES
