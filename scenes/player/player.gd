@@ -47,12 +47,9 @@ func _ready() -> void:
 	_apply_view()
 
 
-func _unhandled_input(event: InputEvent) -> void:
-	if event.is_action_pressed(UltraInputActions.TOGGLE_VIEW):
-		third_person = not third_person
-
-
 func _process(delta: float) -> void:
+	if Input.is_action_just_pressed(UltraInputActions.TOGGLE_VIEW):
+		third_person = not third_person
 	if third_person and third_person_camera != null:
 		_place_orbit_camera()
 	_hud_wait -= delta
