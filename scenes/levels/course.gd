@@ -38,7 +38,7 @@ func tour_steps() -> Array[Dictionary]:
 		{"shot": "running", "picture": IMAGES + "running.jpg"},
 		{"wait": 12},
 		{"shot": "grinding", "picture": IMAGES + "grinding.jpg"},
-		{"wait": 60},
+		{"wait": 120},
 		{"hold": ["crouch"], "frames": 40},
 		{"shot": "crouching", "picture": IMAGES + "crouching.jpg"},
 		{"wait": 30},
