@@ -5,17 +5,20 @@ extends SceneTree
 ## [br]- [code]player_frame[/code]: one full player frame, microseconds: the frame time with
 ## [constant CROWD] running players minus the frame time of the same level without players,
 ## divided by [constant CROWD] (the players are apart and do not collide with each other).
-## [br]- [code]players_per_tick[/code]: how many such players fit in a 16.6 ms frame (no
-## rendering).
-## [br]The players run forward on a wide floor with the real player scene (the skeleton
-## modifiers, the IK and the colliders included). Each figure is the best of [constant ROUNDS].
+## [br]- [code]players_per_tick[/code]: how many such players fit in a 16.6 ms frame.
+## [br]- [code]player_frame_with_meshes[/code]: the same with the mannequin's meshes and bone
+## attachments kept (what a visible player costs besides rendering).
+## [br]The players run forward on a wide floor with the real player scene: abilities, states,
+## helpers, casts, move_and_slide, the animator helpers, the skeleton modifiers (IK) and the
+## colliders. Simulated players have no rendering: their HUD and the mannequin's visual parts
+## (bone attachments with meshes) are removed. Each figure is the best of [constant ROUNDS].
 ## Run: [code]make bench[/code].
 
 const PLAYER := preload("res://scenes/player/player.tscn")
 const CROWD := 24
 const FRAMES := 120
 const WARMUP_FRAMES := 20
-const ROUNDS := 3
+const ROUNDS := 5
 const FRAME_BUDGET_USEC := 16600.0
 
 
@@ -27,17 +30,20 @@ func _run() -> void:
 	print("# Godot %s, %s" % [Engine.get_version_info()["string"], OS.get_processor_name()])
 	UltraInputActions.ensure_registered()
 	var best := INF
+	var visible := INF
 	for round in ROUNDS:
-		var empty := await _frame_usec(0)
-		var crowd := await _frame_usec(CROWD)
-		best = minf(best, maxf(crowd - empty, 0.0) / CROWD)
+		var empty := await _frame_usec(0, false)
+		best = minf(best, maxf(await _frame_usec(CROWD, false) - empty, 0.0) / CROWD)
+		visible = minf(visible, maxf(await _frame_usec(CROWD, true) - empty, 0.0) / CROWD)
 	print("BENCH player_frame %.1f us" % best)
 	print("BENCH players_per_tick %d players" % floori(FRAME_BUDGET_USEC / maxf(best, 1.0)))
+	print("BENCH player_frame_with_meshes %.1f us" % visible)
 	quit()
 
 
-## The mean frame time, microseconds, of a level with [param count] running players.
-func _frame_usec(count: int) -> float:
+## The mean frame time, microseconds, of a level with [param count] running players (with the
+## mannequin's meshes when [param meshes]).
+func _frame_usec(count: int, meshes: bool) -> float:
 	var level := Node3D.new()
 	root.add_child(level)
 	UltraLevelGeometry.flat_floor(level, Vector2(400.0, 400.0))
@@ -45,6 +51,12 @@ func _frame_usec(count: int) -> float:
 		var player := PLAYER.instantiate() as ParkourPlayer
 		player.take_camera = false
 		player.position = Vector3((i - count * 0.5) * 3.0, 0.0, 150.0)
+		player.get_node("HUD").free()
+		player.hud_label = null
+		if not meshes:
+			for child in player.player_model.skeleton.get_children():
+				if child is BoneAttachment3D:
+					child.free()
 		level.add_child(player)
 	Input.action_press(UltraInputActions.MOVE_FORWARD)
 	Input.action_press(UltraInputActions.RUN)

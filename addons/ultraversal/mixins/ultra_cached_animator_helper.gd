@@ -67,7 +67,9 @@ func get_driver(channel: UltraAnimationChannels.Channel) -> UltraDriverResource:
 
 func get_drivers_of_type(type: Script) -> Array[UltraDriverResource]:
 	_ensure_pieces()
-	return _pieces.filter(func(piece: UltraDriverResource) -> bool: return is_instance_of(piece, type))
+	return _pieces.filter(
+		func(piece: UltraDriverResource) -> bool: return is_instance_of(piece, type)
+	)
 
 
 func set_progress(state_progress: float) -> void:
