@@ -12,7 +12,7 @@ extends ParkourState
 
 @export_group("Skid")
 ## λ of the speed's damping to zero.
-@export_range(0.0, 30.0, 0.1, "or_greater", "suffix:1/s") var velocity_smoothness := 2.0
+@export_range(0.0, 30.0, 0.1, "or_greater", "suffix:1/s") var velocity_smoothness := 3.0
 ## The foot rays start at x metres above the foot and end at y (negative: below).
 @export var foot_ray_cast_v_range := Vector2(0.5, -0.4)
 ## The steepest floor to skid on.
