@@ -110,4 +110,6 @@ func _write_channels() -> void:
 	var down := Vector3(0.0, lowering, 0.0)
 	c.left_hand_position = to_global_point(pose.left_hand - down)
 	c.right_hand_position = to_global_point(pose.right_hand - down)
+	# Written by hand rather than by an animator helper: say so, and the model applies them.
+	c.updated.emit()
 	pose_updated.emit(pose)

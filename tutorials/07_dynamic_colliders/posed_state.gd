@@ -52,3 +52,5 @@ func _component_physics_process(delta: float) -> void:
 	c.right_foot_position = c.right_foot_position.lerp(body * right_foot, w)
 	c.left_hand_position = c.left_hand_position.lerp(body * left_hand, w)
 	c.right_hand_position = c.right_hand_position.lerp(body * right_hand, w)
+	# Written by hand rather than by an animator helper: say so, and the model applies them.
+	c.updated.emit()

@@ -16,7 +16,9 @@ extends RefCounted
 ## Angles are radians; positions are global (the states author them in body space through
 ## [UltraVector3LocalSpaceTransformer]); offsets are metres.
 
-## Emitted after an animator helper drove every channel (once per physics frame).
+## Emitted once the frame's values are written (once per physics frame): an animator helper emits
+## it after driving every channel; code that writes the channels itself emits it too. A model
+## applies an entity's channels only after the first time (before, they are all zeros).
 signal updated
 
 ## The driven channels, in the order the helper drives them.
