@@ -86,11 +86,12 @@ bench: setup
 		$(GODOT_SH) --fixed --headless --path . --script "res://$$b" 2>&1 | grep -E '^(BENCH|#)' ; \
 	done; [ $$found = 1 ] || echo "no benchmarks yet"
 
-# Every tutorial's scene (tutorials/NN_topic/*.tscn, top level) runs its tour and saves the
-# pictures its steps name; the README shows tutorial 01's.
-TOUR_SCENES = $(shell ls tutorials/*/*.tscn 2>/dev/null | sort)
+# Every tutorial's scene (tutorials/NN_topic/*.tscn, top level) and the course run their tours
+# and save the pictures their steps name (SCENES=... to re-take only some).
+SCENES ?= $(TOUR_SCENES)
+TOUR_SCENES = $(shell ls tutorials/*/*.tscn 2>/dev/null | sort) scenes/levels/course.tscn
 shots: setup
-	@mkdir -p out; for scene in $(TOUR_SCENES); do \
+	@mkdir -p out; for scene in $(SCENES); do \
 		$(GODOT_SH) --gfx --fixed --path . --rendering-driver opengl3 --script res://tools/tour.gd \
 			-- --scene=res://$$scene --out=out --pictures >out/shots.log 2>&1; status=$$?; \
 		grep -E '^tour|ERROR' out/shots.log; [ $$status = 0 ] || exit $$status; \
