@@ -17,7 +17,7 @@ GD_DIRS := addons/ultraversal scenes states drivers tests tutorials tools
 GD_FILES = $(shell find $(GD_DIRS) -name '*.gd' 2>/dev/null | sort)
 export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
 
-.PHONY: help setup godot test format format-check lint unit play bench shots replay-check clean
+.PHONY: help setup godot test format format-check lint unit play bench shots replay-check editor-shot clean
 
 help:
 	@sed -n '2,5p' Makefile | sed 's/^# *//'
@@ -96,6 +96,14 @@ shots: setup
 			-- --scene=res://$$scene --out=out --pictures >out/shots.log 2>&1; status=$$?; \
 		grep -E '^tour|ERROR' out/shots.log; [ $$status = 0 ] || exit $$status; \
 	done
+
+# A picture of the editor with the replay dock open: EDITOR_SHOT=<png> REPLAY=<file>
+# [SCENE=res://…] [FRAME=n].
+EDITOR_SHOT ?= out/editor_dock.png
+editor-shot: setup
+	ULTRAVERSAL_EDITOR_SHOT=$(abspath $(EDITOR_SHOT)) ULTRAVERSAL_EDITOR_SHOT_REPLAY=$(abspath $(REPLAY)) \
+	ULTRAVERSAL_EDITOR_SHOT_SCENE=$(SCENE) ULTRAVERSAL_EDITOR_SHOT_FRAME=$(FRAME) \
+		$(GODOT_SH) --gfx --path . --editor --rendering-driver opengl3 2>&1 | grep -E 'ultraversal|ERROR' || true
 
 # A replay file's summary, or a one-line error and a non-zero exit for a bad one.
 replay-check: setup

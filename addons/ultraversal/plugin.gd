@@ -51,6 +51,13 @@ func _enter_tree() -> void:
 	scene_changed.connect(func(_root: Node) -> void: _remove_preview())
 
 
+func _ready() -> void:
+	# `make editor-shot` starts the editor with these set to photograph the dock.
+	var shot := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT")
+	if not shot.is_empty():
+		_take_editor_shot.call_deferred(shot)
+
+
 func _exit_tree() -> void:
 	_remove_preview()
 	if _debugger != null:
@@ -82,3 +89,29 @@ func _remove_preview() -> void:
 	if _preview != null and is_instance_valid(_preview):
 		_preview.queue_free()
 	_preview = null
+
+
+## Opens a scene and a replay, shows the dock at a frame, saves a picture of the editor and quits
+## (ULTRAVERSAL_EDITOR_SHOT=<png>, _SCENE=<res path>, _REPLAY=<file>, _FRAME=<index>).
+func _take_editor_shot(path: String) -> void:
+	var scene := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_SCENE")
+	if not scene.is_empty():
+		EditorInterface.open_scene_from_path(scene)
+	for i in 60:
+		await get_tree().process_frame
+	var replay := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_REPLAY")
+	if not replay.is_empty():
+		var problem := _timeline.open_file(replay)
+		if not problem.is_empty():
+			printerr("[ultraversal] editor shot: ", problem)
+	_dock.make_visible()
+	var frame := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_FRAME")
+	if frame.is_valid_int():
+		_timeline.select_frame(frame.to_int())
+	for i in 30:
+		await get_tree().process_frame
+	await RenderingServer.frame_post_draw
+	var image := EditorInterface.get_base_control().get_viewport().get_texture().get_image()
+	var error := image.save_png(path)
+	print("[ultraversal] editor shot %s: %s" % [path, error_string(error)])
+	get_tree().quit()

@@ -132,11 +132,26 @@ static func describe(frame: UltraReplayFrame) -> String:
 		var keys := data.keys()
 		keys.sort()
 		for key: Variant in keys:
-			if key == "casts":
-				lines.append("  casts: %d" % (data[key] as Array).size())
-			else:
-				lines.append("  %s: %s" % [key, data[key]])
+			lines.append("  %s: %s" % [key, _summary(data[key])])
 	return "\n".join(lines)
+
+
+## A short form of a debug value: lists of records become a count, number lists are rounded.
+static func _summary(value: Variant) -> String:
+	if value is Array:
+		var items := value as Array
+		if items.size() <= 4 and items.all(func(x: Variant) -> bool: return x is float or x is int):
+			return (
+				"(%s)" % ", ".join(items.map(func(x: Variant) -> String: return "%.2f" % (x as float)))
+			)
+		if items.all(func(x: Variant) -> bool: return x is String):
+			return ", ".join(items)
+		return "%d items" % items.size()
+	if value is Dictionary:
+		return "{%s}" % ", ".join((value as Dictionary).keys())
+	if value is float:
+		return "%.3f" % (value as float)
+	return str(value)
 
 
 func _process(_delta: float) -> void:
