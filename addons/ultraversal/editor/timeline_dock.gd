@@ -142,7 +142,8 @@ static func _summary(value: Variant) -> String:
 		var items := value as Array
 		if items.size() <= 4 and items.all(func(x: Variant) -> bool: return x is float or x is int):
 			return (
-				"(%s)" % ", ".join(items.map(func(x: Variant) -> String: return "%.2f" % (x as float)))
+				"(%s)"
+				% ", ".join(items.map(func(x: Variant) -> String: return "%.2f" % (x as float)))
 			)
 		if items.all(func(x: Variant) -> bool: return x is String):
 			return ", ".join(items)
