@@ -10,6 +10,7 @@ func _frame(bones: int) -> UltraReplayFrame:
 	var frame := UltraReplayFrame.new()
 	frame.has_model = true
 	frame.position = Vector3(2, 0, -3)
+	frame.model_transform = Transform3D(Basis(Vector3.UP, 0.5), frame.position)
 	for i in bones:
 		frame.bone_poses.append(Transform3D(Basis(Vector3.RIGHT, 0.3), Vector3(0, 0.1, 0)))
 	var hit := UltraCastRecord.ray("a", Vector3(0, 1, 0), Vector3(0, -1, 0), true, Vector3.ZERO)

@@ -77,7 +77,7 @@ func test_a_file_round_trip_keeps_every_field() -> void:
 		var a := replay.get_frame(i)
 		var b := loaded.get_frame(i)
 		assert_eq(b.position, a.position)
-		assert_eq(b.camera_transform, a.camera_transform)
+		assert_transform_near(b.camera_transform, a.camera_transform, 1e-5, 1e-5)
 		assert_eq(b.camera_fov, a.camera_fov)
 		assert_eq(b.bone_poses.size(), a.bone_poses.size())
 		for bone in a.bone_poses.size():

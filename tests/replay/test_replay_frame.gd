@@ -15,6 +15,7 @@ static func random_frame(rng: RandomNumberGenerator, bones: int) -> UltraReplayF
 		frame.position + Vector3(0, 1.7, 0)
 	)
 	frame.camera_fov = rng.randf_range(60, 90)
+	frame.model_transform = Transform3D(Basis(Vector3.UP, rng.randf_range(-PI, PI)), frame.position)
 	for i in bones:
 		var axis := Vector3(rng.randf_range(-1, 1), rng.randf_range(-1, 1), rng.randf_range(-1, 1))
 		var rotation := Quaternion(
@@ -36,8 +37,13 @@ func test_model_data_round_trips_within_the_documented_tolerance() -> void:
 		var decoded := UltraReplayFrame.decode(frame.encode())
 		assert_not_null(decoded)
 		assert_eq(decoded.position, frame.position, "position exact")
-		assert_eq(decoded.camera_transform, frame.camera_transform, "camera exact")
+		assert_transform_near(
+			decoded.camera_transform, frame.camera_transform, 1e-5, ROTATION_TOLERANCE, "camera"
+		)
 		assert_eq(decoded.camera_fov, frame.camera_fov)
+		assert_transform_near(
+			decoded.model_transform, frame.model_transform, 1e-5, ROTATION_TOLERANCE, "model"
+		)
 		for i in frame.bone_poses.size():
 			assert_eq(decoded.bone_poses[i].origin, frame.bone_poses[i].origin, "bone origin exact")
 			var angle := rotation_between(
@@ -114,7 +120,7 @@ func test_non_finite_numbers_are_refused() -> void:
 func _with_bone_count(count: int) -> PackedByteArray:
 	var frame := random_frame(RandomNumberGenerator.new(), 0)
 	var bytes := frame.encode()
-	bytes.encode_u16(1 + 4 * 3 + 4 * 12 + 4, count)
+	bytes.encode_u16(1 + UltraReplayFrame.BONE_COUNT_OFFSET, count)
 	return bytes
 
 

@@ -177,7 +177,9 @@ static func drawer() -> UltraDebugDrawer:
 static func clear() -> void:
 	if is_instance_valid(_drawer):
 		_drawer.queue_free()
-		_drawer.get_parent().remove_child(_drawer)
+		var parent := _drawer.get_parent()
+		if parent != null:
+			parent.remove_child(_drawer)
 	_drawer = null
 
 

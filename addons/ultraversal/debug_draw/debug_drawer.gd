@@ -31,6 +31,7 @@ class Item:
 var _items: Array[Item] = []
 var _meshes: Array[ImmediateMesh] = []
 var _segments := 0
+var _line_cache: Dictionary = {}
 
 
 func _ready() -> void:
@@ -215,11 +216,25 @@ func _shape(mesh: ImmediateMesh, t: Transform3D, shape: Shape3D) -> void:
 		_segment(mesh, t.origin, t * Vector3(0, 0, (shape as SeparationRayShape3D).length))
 	else:
 		# Convex, concave, height maps…: the engine's own debug lines for the shape.
-		var lines := shape.get_debug_mesh().get_faces()
-		for i in range(0, lines.size() - 2, 3):
+		var lines := _debug_lines(shape)
+		for i in range(0, lines.size() - 1, 2):
 			_segment(mesh, t * lines[i], t * lines[i + 1])
-			_segment(mesh, t * lines[i + 1], t * lines[i + 2])
-			_segment(mesh, t * lines[i + 2], t * lines[i])
+
+
+## The line segments (pairs of points) of [param shape]'s debug mesh, cached per shape.
+func _debug_lines(shape: Shape3D) -> PackedVector3Array:
+	var cached: Variant = _line_cache.get(shape)
+	if cached is PackedVector3Array:
+		return cached as PackedVector3Array
+	var lines := PackedVector3Array()
+	var mesh := shape.get_debug_mesh()
+	for surface in mesh.get_surface_count():
+		var arrays := mesh.surface_get_arrays(surface)
+		lines.append_array(arrays[Mesh.ARRAY_VERTEX] as PackedVector3Array)
+	if _line_cache.size() > 256:
+		_line_cache.clear()
+	_line_cache[shape] = lines
+	return lines
 
 
 static func _material(on_top: bool) -> StandardMaterial3D:

@@ -37,7 +37,11 @@ static func draw(frame: UltraReplayFrame, duration: float = 0.0) -> void:
 	var movement: Variant = player.get("movement")
 	if movement is Array and (movement as Array).size() == 2:
 		var input := Vector2((movement as Array)[0] as float, (movement as Array)[1] as float)
-		var yaw := player.get("body_y_rotation", 0.0) as float
+		# Input is relative to where the player looks (movement_to_velocity), not the body.
+		var look: Variant = player.get("look_angle")
+		var yaw := (
+			(look as Array)[0] as float if look is Array and (look as Array).size() == 2 else 0.0
+		)
 		var world := Vector3(input.x, 0, -input.y).rotated(Vector3.UP, yaw)
 		if world.length() > 0.01:
 			UltraDebugDraw.arrow(

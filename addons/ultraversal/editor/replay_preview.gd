@@ -9,6 +9,7 @@ var model_scene: PackedScene
 
 var _model: Node3D
 var _modifier: UltraReplayPoseModifier
+var _skeleton: Skeleton3D
 var _lines: MeshInstance3D
 var _mesh := ImmediateMesh.new()
 var _segments := 0
@@ -31,8 +32,11 @@ func show_frame(frame: UltraReplayFrame) -> void:
 	if frame == null:
 		return
 	_ensure_model()
-	if _model != null:
-		_model.global_position = frame.position
+	if _model != null and _skeleton != null:
+		var skeleton_in_model := (
+			_model.global_transform.affine_inverse() * _skeleton.global_transform
+		)
+		_model.global_transform = frame.model_transform * skeleton_in_model.affine_inverse()
 	if _modifier != null:
 		_modifier.frame = frame
 	_draw_casts(frame)
@@ -54,6 +58,7 @@ func _ensure_model() -> void:
 	if skeletons.is_empty():
 		return
 	var skeleton := skeletons[0] as Skeleton3D
+	_skeleton = skeleton
 	for child in skeleton.get_children():
 		if child is SkeletonModifier3D:
 			(child as SkeletonModifier3D).active = false

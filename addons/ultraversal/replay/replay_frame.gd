@@ -2,7 +2,8 @@ class_name UltraReplayFrame
 extends RefCounted
 ## One recorded physics frame: the model's pose (enough to play it back) and optional debug data.
 ##
-## The three parts of a frame (SPEC §5): [i]model data[/i] (body position, every bone's local
+## The three parts of a frame (SPEC §5): [i]model data[/i] (body position, the model's placement
+## (its skeleton's global transform: where it stands and which way it faces), every bone's local
 ## pose, camera transform and FOV), [i]player data[/i] and [i]game data[/i] (debug: state, input,
 ## casts, errors, …). Debug data is plain data only — numbers, strings, booleans, arrays and
 ## dictionaries of them (use [method plain] for vectors) — so a file never holds objects.
@@ -21,7 +22,10 @@ const MAX_DEBUG_BYTES := 1 << 20
 const ROTATION_TOLERANCE_DEGREES := 0.0005
 ## Bytes per encoded bone: 4 × float32 rotation + 3 × float32 position.
 const BONE_BYTES := 28
-const _MODEL_FIXED_BYTES := 4 * 3 + 4 * 12 + 4 + 2
+## Model data before the bones: position, model transform, camera transform, FOV, bone count.
+const _MODEL_FIXED_BYTES := 4 * 3 + 4 * 7 + 4 * 7 + 4 + 2
+## Where the bone count sits in the model data (after the flags byte).
+const BONE_COUNT_OFFSET := 4 * 3 + 4 * 7 + 4 * 7 + 4
 ## Largest frame record a file may declare, in bytes.
 const MAX_RECORD_BYTES := 1 + _MODEL_FIXED_BYTES + MAX_BONES * BONE_BYTES + 4 + MAX_DEBUG_BYTES
 
@@ -29,6 +33,8 @@ const MAX_RECORD_BYTES := 1 + _MODEL_FIXED_BYTES + MAX_BONES * BONE_BYTES + 4 + 
 var has_model := false
 ## The body's global position.
 var position := Vector3.ZERO
+## The model's global transform (its skeleton's): the bone poses are relative to it.
+var model_transform := Transform3D.IDENTITY
 ## Every bone's local pose, by bone index (scale is not recorded: bones are unscaled).
 var bone_poses: Array[Transform3D] = []
 ## The camera's global transform.
@@ -58,8 +64,8 @@ func encode() -> PackedByteArray:
 	var at := 1
 	if has_model:
 		at = _encode_vector(bytes, at, position)
-		at = _encode_basis(bytes, at, camera_transform.basis)
-		at = _encode_vector(bytes, at, camera_transform.origin)
+		at = _encode_rigid(bytes, at, model_transform)
+		at = _encode_rigid(bytes, at, camera_transform)
 		bytes.encode_float(at, camera_fov)
 		bytes.encode_u16(at + 4, bone_poses.size())
 		at += 6
@@ -71,9 +77,9 @@ func encode() -> PackedByteArray:
 			bytes.encode_float(at + 12, q.w)
 			at = _encode_vector(bytes, at + 16, pose.origin)
 	if not debug.is_empty():
+		bytes.resize(at + 4)
 		bytes.encode_u32(at, debug.size())
-		for i in debug.size():
-			bytes[at + 4 + i] = debug[i]
+		bytes.append_array(debug)
 	return bytes
 
 
@@ -92,10 +98,10 @@ static func decode(bytes: PackedByteArray, error: Array[String] = []) -> UltraRe
 			return _fail(error, "frame truncated in its model data")
 		frame.has_model = true
 		frame.position = _decode_vector(bytes, at)
-		var basis := _decode_basis(bytes, at + 12)
-		frame.camera_transform = Transform3D(basis, _decode_vector(bytes, at + 48))
-		frame.camera_fov = bytes.decode_float(at + 60)
-		var count := bytes.decode_u16(at + 64)
+		frame.model_transform = _decode_rigid(bytes, at + 12)
+		frame.camera_transform = _decode_rigid(bytes, at + 40)
+		frame.camera_fov = bytes.decode_float(at + 68)
+		var count := bytes.decode_u16(at + BONE_COUNT_OFFSET)
 		at += _MODEL_FIXED_BYTES
 		if count > MAX_BONES:
 			return _fail(error, "frame declares %d bones (at most %d)" % [count, MAX_BONES])
@@ -150,7 +156,7 @@ static func check_structure(bytes: PackedByteArray, expected_bones: int = -1) ->
 	if flags & HAS_MODEL:
 		if bytes.size() < at + _MODEL_FIXED_BYTES:
 			return "frame truncated in its model data"
-		var count := bytes.decode_u16(at + 64)
+		var count := bytes.decode_u16(at + BONE_COUNT_OFFSET)
 		if count > MAX_BONES:
 			return "frame declares %d bones (at most %d)" % [count, MAX_BONES]
 		if expected_bones >= 0 and count != expected_bones:
@@ -224,24 +230,36 @@ static func _encode_vector(bytes: PackedByteArray, at: int, v: Vector3) -> int:
 	return at + 12
 
 
-static func _encode_basis(bytes: PackedByteArray, at: int, b: Basis) -> int:
-	at = _encode_vector(bytes, at, b.x)
-	at = _encode_vector(bytes, at, b.y)
-	return _encode_vector(bytes, at, b.z)
+## A rotation-and-position transform as a quaternion and an origin (28 bytes; scale dropped).
+static func _encode_rigid(bytes: PackedByteArray, at: int, t: Transform3D) -> int:
+	var q := t.basis.get_rotation_quaternion()
+	bytes.encode_float(at, q.x)
+	bytes.encode_float(at + 4, q.y)
+	bytes.encode_float(at + 8, q.z)
+	bytes.encode_float(at + 12, q.w)
+	return _encode_vector(bytes, at + 16, t.origin)
 
 
 static func _decode_vector(bytes: PackedByteArray, at: int) -> Vector3:
 	return Vector3(bytes.decode_float(at), bytes.decode_float(at + 4), bytes.decode_float(at + 8))
 
 
-static func _decode_basis(bytes: PackedByteArray, at: int) -> Basis:
-	return Basis(
-		_decode_vector(bytes, at), _decode_vector(bytes, at + 12), _decode_vector(bytes, at + 24)
+static func _decode_rigid(bytes: PackedByteArray, at: int) -> Transform3D:
+	var q := Quaternion(
+		bytes.decode_float(at),
+		bytes.decode_float(at + 4),
+		bytes.decode_float(at + 8),
+		bytes.decode_float(at + 12)
 	)
+	var length := q.length()
+	var basis := Basis(q / length) if is_finite(length) and length > 0.5 else Basis()
+	return Transform3D(basis, _decode_vector(bytes, at + 16))
 
 
 static func _finite(frame: UltraReplayFrame) -> bool:
 	if not frame.position.is_finite() or not frame.camera_transform.is_finite():
+		return false
+	if not frame.model_transform.is_finite():
 		return false
 	if not is_finite(frame.camera_fov):
 		return false

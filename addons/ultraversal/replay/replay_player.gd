@@ -5,8 +5,9 @@ extends Node3D
 ## The model alone, posed from replay frames: what playback shows instead of the live player.
 ##
 ## Put a copy of the player's model under it (the mannequin scene, say) and point
-## [member skeleton] at its [Skeleton3D]. [method show_frame] places this node at the recorded
-## body position and writes every recorded bone pose; the skeleton's own modifiers (the
+## [member skeleton] at its [Skeleton3D]. [method show_frame] places this node so the skeleton
+## stands and faces as the recorded one did, and writes every recorded bone pose; the skeleton's
+## own modifiers (the
 ## procedural animators) are switched off so the recorded pose is what you see.
 
 ## The skeleton the recorded poses are written to.
@@ -42,7 +43,9 @@ func show_frame(shown: UltraReplayFrame) -> bool:
 	if shown.bone_poses.size() != skeleton.get_bone_count():
 		return false
 	frame = shown
-	global_position = shown.position
+	# Place this node so that the skeleton stands (and faces) where the recorded one did.
+	var skeleton_in_player := global_transform.affine_inverse() * skeleton.global_transform
+	global_transform = shown.model_transform * skeleton_in_player.affine_inverse()
 	for i in shown.bone_poses.size():
 		skeleton.set_bone_pose(i, shown.bone_poses[i])
 	return true

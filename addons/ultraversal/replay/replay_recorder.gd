@@ -11,7 +11,8 @@ extends Node
 ## [br][br]Debug data comes from what the entity offers, duck-typed: the StateMachine's state and
 ## abilities, [code]velocity[/code], [code]look_angle[/code], [code]movement[/code],
 ## [code]body_y_rotation[/code], [code]get_frame_casts()[/code] (objects with
-## [code]to_plain()[/code]), and the active state's [code]get_debug_text()[/code].
+## [code]to_plain()[/code] or [code]to_dictionary()[/code]), and the active state's
+## [code]get_debug_text()[/code] and [code]get_debug_shapes()[/code].
 
 ## Emitted after each recorded frame.
 signal frame_recorded(frame: UltraReplayFrame)
@@ -47,6 +48,7 @@ var replay := UltraReplay.new()
 var live_streaming := false
 
 var _latest_poses: Array[Transform3D] = []
+var _owns_capture := false
 var _server: UltraComponent.StateMachineScript
 var _errors: UltraErrorLog
 var _actions: Array[StringName] = []
@@ -68,6 +70,13 @@ func _ready() -> void:
 		_on_skeleton_updated()
 	if EngineDebugger.is_active() and not EngineDebugger.has_capture("ultraversal"):
 		EngineDebugger.register_message_capture("ultraversal", _on_editor_message)
+		_owns_capture = true
+
+
+func _exit_tree() -> void:
+	if _owns_capture and EngineDebugger.has_capture("ultraversal"):
+		EngineDebugger.unregister_message_capture("ultraversal")
+		_owns_capture = false
 
 
 func _physics_process(_delta: float) -> void:
@@ -84,6 +93,9 @@ func _unhandled_input(event: InputEvent) -> void:
 func record_frame() -> UltraReplayFrame:
 	var frame := UltraReplayFrame.new()
 	frame.position = entity.global_position
+	frame.model_transform = (
+		skeleton.global_transform if skeleton != null else entity.global_transform
+	)
 	if skeleton != null:
 		frame.has_model = true
 		frame.bone_poses = _latest_poses.duplicate()

@@ -109,11 +109,6 @@ static func format_time(seconds: float) -> String:
 	return "%d:%05.2f" % [floori(total / 60.0), fmod(total, 60.0)]
 
 
-func _process(_delta: float) -> void:
-	if playback != null and playback.playing:
-		refresh()
-
-
 func _button(row: HBoxContainer, text: String, pressed: Callable) -> Button:
 	var button := Button.new()
 	button.text = text

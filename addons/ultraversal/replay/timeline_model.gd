@@ -83,6 +83,8 @@ static func from_replay(replay: UltraReplay) -> UltraTimelineModel:
 	var previous_state := ""
 	for i in model.frame_count:
 		var frame := replay.get_frame(i)
+		if frame == null:
+			frame = UltraReplayFrame.new()  # undecodable: an empty frame on the timeline
 		var state := str(frame.player.get(STATE_KEY, ""))
 		if i == 0 or state != previous_state:
 			model.state_spans.append(Span.new(state, i, i))
