@@ -29,6 +29,7 @@ func _init() -> void:
 	failed += _save(_landing_harshly(), STATES + "landing_harshly.tres")
 	failed += _save(_landing_softly(), STATES + "landing_softly.tres")
 	failed += _save(_crouching(), STATES + "crouching.tres")
+	failed += _save_vault_and_roll()
 	failed += _save(_walk(), MOVEMENT + "walk_configuration.tres")
 	failed += _save(_run(), MOVEMENT + "run_configuration.tres")
 	quit(failed)
@@ -177,6 +178,72 @@ func _crouching() -> UltraDriverLayerSet:
 	balancing.left_hand_position = _ls(_v([_const_v(Vector3(-0.4, 0.5, 0)), _damp_v(10)]))
 	balancing.right_hand_position = _ls(_v([_const_v(Vector3(0.4, 0.5, 0)), _damp_v(10)]))
 	return _layer_set("Crouching", [base, balancing])
+
+
+#endregion
+
+
+#region Vaulting and Rolling (SPEC §8.11, §8.12)
+# The thesis gives the drivers' structure; the curves' numbers are this port's (the thesis
+# shows the poses only as pictures).
+func _save_vault_and_roll() -> int:
+	var failed := 0
+	failed += _save(_vaulting(), STATES + "vaulting.tres")
+	failed += _save(_rolling(), STATES + "rolling.tres")
+	return failed
+
+
+func _vaulting() -> UltraDriverLayer:
+	var base := _layer("Vaulting")
+	base.core_y_offset = _f([_tc(_curve([[0.0, -0.1], [0.4, -0.35], [1.0, -0.45]]))])
+	base.core_z_offset = _fti_f(_f([_tc(_curve([[0.0, 0.0], [0.5, -0.15], [1.0, 0.05]]))]))
+	base.core_tilt = _f([_tc(_curve([[0.0, -15.0], [0.45, -40.0], [1.0, -15.0]])), _to_rad()])
+	base.spine_curl = _f([_tc(_curve([[0.0, -20.0], [0.5, -45.0], [1.0, -30.0]])), _to_rad()])
+	var feet_y := [[0.0, 0.15], [0.5, 0.45], [1.0, 0.1]]
+	var feet_z := [[0.0, 0.15], [0.5, 0.0], [1.0, -0.2]]
+	base.left_foot_position = _fti(_ls(_v([_tc_v(-0.12, feet_y, feet_z)])), 0.05)
+	base.right_foot_position = _fti(_ls(_v([_tc_v(0.12, feet_y, feet_z)])), 0.05)
+	# The state aims the hands at the places the Vault ability found (global positions).
+	base.left_hand_position = _v([_damp_v()])
+	base.right_hand_position = _v([_damp_v()])
+	return base
+
+
+func _rolling() -> UltraDriverLayer:
+	var base := _layer("Rolling")
+	var down := [[0.0, -0.4], [0.25, -0.9], [0.5, -1.05], [0.75, -0.9], [1.0, -0.6]]
+	base.core_y_offset = _f([_tc(_curve(down))])
+	base.core_z_offset = _fti_f(_f([_tc(_curve([[0.0, 0.1], [0.5, 0.0], [1.0, 0.1]]))]), 0.05)
+	var turn := [[0.0, -20.0], [0.5, -200.0], [0.85, -340.0], [1.0, -360.0]]
+	base.core_tilt = _f([_tc(_curve(turn)), _to_rad()])
+	base.core_lean = _f([_tc(_curve([[0.0, 0.0], [0.5, 5.0], [1.0, 0.0]])), _to_rad()])
+	base.spine_twist = _f([_tc(_curve([[0.0, 0.0], [0.5, -5.0], [1.0, 0.0]])), _to_rad()])
+	base.spine_curl = _f([_tc(_curve([[0.0, -40.0], [0.5, -80.0], [1.0, -45.0]])), _to_rad()])
+	var feet_y := [[0.0, 0.1], [0.5, 0.6], [1.0, 0.1]]
+	var feet_z := [[0.0, 0.0], [0.5, 0.1], [1.0, -0.1]]
+	base.left_foot_position = _fti(_ls(_v([_tc_v(-0.12, feet_y, feet_z)])))
+	base.right_foot_position = _fti(_ls(_v([_tc_v(0.12, feet_y, feet_z)])))
+	var hands_y := [[0.0, 0.4], [0.3, 0.3], [0.6, 0.9], [1.0, 0.6]]
+	var hands_z := [[0.0, -0.5], [0.3, -0.3], [1.0, -0.2]]
+	base.left_hand_position = _fti(_ls(_v([_tc_v(-0.25, hands_y, hands_z)])), 0.05)
+	base.right_hand_position = _fti(_ls(_v([_tc_v(0.25, hands_y, hands_z)])), 0.05)
+	return base
+
+
+## A Vector3 time curve: x constant at [param x], y and z through the [x, value] pairs.
+func _tc_v(x: float, y_pairs: Array, z_pairs: Array) -> UltraVector3TimeCurveFunction:
+	var function := UltraVector3TimeCurveFunction.new()
+	function.x_over_time = _curve([[0.0, x], [1.0, x]])
+	function.y_over_time = _curve(y_pairs)
+	function.z_over_time = _curve(z_pairs)
+	return function
+
+
+func _fti_f(inner: UltraFloatDriver, duration: float = 0.25) -> UltraFloatFixedTimeInterpolationDriver:
+	var driver := UltraFloatFixedTimeInterpolationDriver.new()
+	driver.inner = inner
+	driver.duration = duration
+	return driver
 
 
 #endregion

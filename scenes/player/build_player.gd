@@ -16,6 +16,7 @@ const WALK_CONFIG := "res://drivers/movement/walk_configuration.tres"
 const RUN_CONFIG := "res://drivers/movement/run_configuration.tres"
 const STANDING := "res://scenes/player/standing_colliders.tres"
 const CROUCHED := "res://scenes/player/crouched_colliders.tres"
+const LOW := "res://scenes/player/low_colliders.tres"
 
 var _root: ParkourPlayer
 var _shared_rotation: UltraNaturalBodyRotationConfig
@@ -25,6 +26,7 @@ func _init() -> void:
 	var failed := 0
 	failed += _save(_colliders(1.8), STANDING)
 	failed += _save(_colliders(1.2), CROUCHED)
+	failed += _save(_colliders(1.0), LOW)
 	var packed := PackedScene.new()
 	var error := packed.pack(_build())
 	if error != OK:
@@ -100,6 +102,7 @@ func _build() -> ParkourPlayer:
 	(soft.get_node("TimeDuration") as UltraTimeDurationHelper).duration = 0.45
 	soft.body_movement_curve = _curve([[0.0, 0.0], [0.6, 0.45], [1.0, 0.6]])
 	_state(states, ParkourCrouching.new(), "Crouching", ["physics", "rotation", "crouch"], CROUCHED)
+	_add_vault_and_roll(abilities, states)
 
 	var model := (
 		(load(MANNEQUIN) as PackedScene).instantiate(PackedScene.GEN_EDIT_STATE_INSTANCE)
@@ -175,6 +178,71 @@ func _state(
 		load(PRESETS + state_name.to_snake_case() + ".tres") as UltraDriverLayerBase
 	)
 	return state
+
+
+#region Vaulting and Rolling (SPEC §8.11, §8.12)
+## Adds the Vault, Roll and LandRoll abilities and the Vaulting and Rolling states.
+func _add_vault_and_roll(abilities: Node, states: Node) -> void:
+	var vault_data := ParkourVaultData.new()
+	vault_data.resource_local_to_scene = true
+	var vault := _add(abilities, ParkourVault.new(), "Vault") as ParkourVault
+	vault.vault_data = vault_data
+	vault.left_hand_rays = _hand_rays(-0.22, "vault/left_hand")
+	vault.right_hand_rays = _hand_rays(0.22, "vault/right_hand")
+	var chest := SphereShape3D.new()
+	chest.radius = 0.25
+	vault.check_shape = chest
+	_add(abilities, ParkourRoll.new(), "Roll")
+	_add(abilities, ParkourLandRoll.new(), "LandRoll")
+
+	var vaulting := (
+		_state(states, ParkourVaulting.new(), "Vaulting", ["time"], CROUCHED) as ParkourVaulting
+	)
+	(vaulting.get_node("TimeDuration") as UltraTimeDurationHelper).duration = 0.45
+	vaulting.vault_data = vault_data
+	var feet := SphereShape3D.new()
+	feet.radius = 0.25
+	vaulting.landing_check_shape = feet
+	var rolling := (
+		_state(states, ParkourRolling.new(), "Rolling", ["time", "physics"], LOW) as ParkourRolling
+	)
+	(rolling.get_node("TimeDuration") as UltraTimeDurationHelper).duration = 0.75
+	rolling.speed_curve = _ranged_curve([[0.0, 4.0], [0.6, 3.2], [1.0, 1.0]])
+	rolling.look_y_angle_curve = _ranged_curve(
+		[[0.0, 0.0], [0.15, -30.0], [0.8, -330.0], [1.0, -360.0]]
+	)
+	rolling.look_y_angle_sync_duration = 0.15
+
+
+## A row of 7 rays 10 cm apart going forward from 25 cm ahead of the body, from 1.7 m above the
+## feet down to 0.6 m, [param x] metres to the side.
+func _hand_rays(x: float, prefix: String) -> UltraRayArrayConfig:
+	var rays := UltraRayArrayConfig.new()
+	rays.position = Vector3(x, 1.7, -0.25)
+	rays.length = 1.1
+	rays.z_axis = UltraRayArrayAxis.create(7, 0.1, UltraRayArrayAxis.Offset.NEGATIVE)
+	rays.id_prefix = prefix
+	rays.hit_from_inside = true
+	return rays
+
+
+## A curve through [param pairs] ([x, y] on x 0 → 1) whose value range holds every y.
+func _ranged_curve(pairs: Array) -> Curve:
+	var curve := Curve.new()
+	var low := 0.0
+	var high := 1.0
+	for pair: Array in pairs:
+		low = minf(low, pair[1] as float)
+		high = maxf(high, pair[1] as float)
+	curve.min_value = low
+	curve.max_value = high
+	for pair: Array in pairs:
+		curve.add_point(Vector2(pair[0] as float, pair[1] as float))
+	curve.bake()
+	return curve
+
+
+#endregion
 
 
 func _rotation_config() -> UltraNaturalBodyRotationConfig:

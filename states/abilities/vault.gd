@@ -1,0 +1,93 @@
+@tool
+@icon("res://addons/ultraversal/icons/ability.svg")
+class_name ParkourVault
+extends UltraAbility
+## Vaults (SPEC §8.11, a "monkey" vault): while Jumping with forward input, two ray arrays look
+## for the hands' places on an obstacle ahead; a sphere shape cast at the body and a sphere
+## motion cast along the vault prove there is room; then the hands go into [member vault_data]
+## and the state switches to Vaulting.
+##
+## Each hand's array is a row of vertical rays going forward from the body; the nearest ray that
+## hits is the obstacle's near edge. A hand is refused when that ray started inside the obstacle
+## (too tall) or the surface is steeper than [member max_surface_steepness]; such a ray is
+## recorded as failed, so the debug drawing and the replay show why there was no vault.
+
+@export_group("Detection")
+## Where the found hand positions go (the Vaulting state reads the same resource).
+@export var vault_data: ParkourVaultData
+## The rays of the left hand, in the body's space (rays start inside a solid: hit from inside).
+@export var left_hand_rays: UltraRayArrayConfig
+## The rays of the right hand, in the body's space.
+@export var right_hand_rays: UltraRayArrayConfig
+## The steepest surface a hand is planted on.
+@export_range(0.0, 89.0, 0.1, "radians_as_degrees") var max_surface_steepness := deg_to_rad(30.0)
+## The least forward input (movement y) that asks for a vault.
+@export_range(0.0, 1.0, 0.01) var min_forward_input := 0.5
+@export_group("Room")
+## The sphere swept at the body and along the vault.
+@export var check_shape: Shape3D
+## Height of the checked sphere's centre above the feet, metres (the chest).
+@export_range(0.0, 2.0, 0.01, "suffix:m") var check_height := 1.3
+
+
+func _component_physics_process(_delta: float) -> void:
+	var player := entity as UltraPlayer
+	if (
+		player == null
+		or vault_data == null
+		or not current_state is ParkourJumping
+		or player.movement.y < min_forward_input
+	):
+		return
+	var left := find_hand(player, left_hand_rays)
+	if left == null:
+		return
+	var right := find_hand(player, right_hand_rays)
+	if right == null:
+		return
+	var direction := player.direction_vector
+	var end := (
+		(left.point + right.point) * 0.5
+		+ direction * vault_data.vault_distance
+		+ Vector3.UP * vault_data.clearance
+	)
+	if check_shape != null:
+		var at := Transform3D(Basis.IDENTITY, player.global_position + Vector3.UP * check_height)
+		if player.try_shape_cast(at, check_shape, false, "vault/body").hit:
+			return
+		var motion := end - player.global_position
+		if player.try_cast_motion(at, motion, check_shape, false, "vault/path").hit:
+			return
+	vault_data.left_hand_position = left.point
+	vault_data.right_hand_position = right.point
+	vault_data.direction = direction
+	queue_state_switch(ParkourVaulting, QueuePolicy.OVERWRITE)
+
+
+## The hand place [param rays] find for [param player] — the nearest hit along the row, when it
+## is on a surface (not inside) no steeper than [member max_surface_steepness] — or
+## [code]null[/code]. A refused nearest hit is marked failed in its record.
+func find_hand(player: UltraPlayer, rays: UltraRayArrayConfig) -> UltraCastRecord:
+	if rays == null:
+		return null
+	var result := player.ray_cast_array(rays)
+	for ray in result.rays:
+		if not ray.hit:
+			continue
+		if ray.inside or not ray.cast.is_within_steepness(max_surface_steepness):
+			# Recorded as failed: the surface is there but unusable.
+			ray.cast.hit_intended = false
+			return null
+		return ray.cast
+	return null
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := super()
+	if vault_data == null:
+		warnings.append("Set Vault Data: the resource the Vaulting state reads the hands from.")
+	if left_hand_rays == null or right_hand_rays == null:
+		warnings.append("Set both hands' ray arrays: without them no vault is found.")
+	if check_shape == null:
+		warnings.append("Set Check Shape: without it the vault's room is not checked.")
+	return warnings
