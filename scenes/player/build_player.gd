@@ -214,13 +214,13 @@ func _add_vault_and_roll(abilities: Node, states: Node) -> void:
 	rolling.look_y_angle_sync_duration = 0.15
 
 
-## A row of 7 rays 10 cm apart going forward from 25 cm ahead of the body, from 1.7 m above the
-## feet down to 0.6 m, [param x] metres to the side.
+## A row of 8 rays 10 cm apart going forward from 25 cm ahead of the body, from 1.6 m above the
+## feet down to 0.15 m, [param x] metres to the side.
 func _hand_rays(x: float, prefix: String) -> UltraRayArrayConfig:
 	var rays := UltraRayArrayConfig.new()
-	rays.position = Vector3(x, 1.7, -0.25)
-	rays.length = 1.1
-	rays.z_axis = UltraRayArrayAxis.create(7, 0.1, UltraRayArrayAxis.Offset.NEGATIVE)
+	rays.position = Vector3(x, 1.6, -0.25)
+	rays.length = 1.45
+	rays.z_axis = UltraRayArrayAxis.create(8, 0.1, UltraRayArrayAxis.Offset.NEGATIVE)
 	rays.id_prefix = prefix
 	rays.hit_from_inside = true
 	return rays
