@@ -64,16 +64,16 @@ func _component_physics_process(delta: float) -> void:
 ## [code]vaulting/landing[/code]).
 func has_room_below() -> bool:
 	if landing_check_shape == null:
-		return not cast_floor(
-			player.global_position, 0.2, landing_check_depth, "vaulting/landing"
-		).hit
+		return not (
+			cast_floor(player.global_position, 0.2, landing_check_depth, "vaulting/landing").hit
+		)
 	var at := Transform3D(
 		Basis.IDENTITY, player.global_position + Vector3.UP * landing_check_height
 	)
 	var motion := Vector3.DOWN * (landing_check_height + landing_check_depth)
-	return not player.try_cast_motion(
-		at, motion, landing_check_shape, false, "vaulting/landing"
-	).hit
+	return not (
+		player.try_cast_motion(at, motion, landing_check_shape, false, "vaulting/landing").hit
+	)
 
 
 func get_debug_text() -> Array[String]:

@@ -239,7 +239,9 @@ func _tc_v(x: float, y_pairs: Array, z_pairs: Array) -> UltraVector3TimeCurveFun
 	return function
 
 
-func _fti_f(inner: UltraFloatDriver, duration: float = 0.25) -> UltraFloatFixedTimeInterpolationDriver:
+func _fti_f(
+	inner: UltraFloatDriver, duration: float = 0.25
+) -> UltraFloatFixedTimeInterpolationDriver:
 	var driver := UltraFloatFixedTimeInterpolationDriver.new()
 	driver.inner = inner
 	driver.duration = duration
