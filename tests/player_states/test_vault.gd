@@ -124,3 +124,21 @@ func test_no_vault_without_forward_input() -> void:
 	await step_physics(60)
 	assert_true(states.has("Jumping"), "jumps: %s" % [states])
 	assert_false(states.has("Vaulting"), "no vault standing still: %s" % [states])
+
+
+func test_the_parkour_line_tour_rolls_then_vaults_onto_the_box_and_over_the_wall() -> void:
+	var line := (load("res://scenes/levels/parkour_line.tscn") as PackedScene).instantiate()
+	player = line.get_node("Player") as ParkourPlayer
+	add_node(line)
+	for step: Dictionary in line.call(&"tour_steps"):
+		if step.has("wait"):
+			await step_physics(step["wait"] as int)
+		if step.has("hold"):
+			await hold_for(step["hold"], step.get("frames", 1) as int)
+	assert_true(went_through(["Falling", "LandingContact", "Rolling"]), "%s" % [states])
+	assert_false(states.has("LandingHarshly"), "the roll saved the landing")
+	assert_true(went_through(["Vaulting", "Crouching"]), "onto the box: %s" % [states])
+	assert_true(went_through(["Vaulting", "Falling"]), "over the wall: %s" % [states])
+	assert_lt(player.global_position.z, ParkourLine.WALL_Z - 1.0, "beyond the wall")
+	assert_all_finite()
+	assert_no_engine_errors()
