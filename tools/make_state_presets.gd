@@ -29,6 +29,7 @@ func _init() -> void:
 	failed += _save(_landing_harshly(), STATES + "landing_harshly.tres")
 	failed += _save(_landing_softly(), STATES + "landing_softly.tres")
 	failed += _save(_crouching(), STATES + "crouching.tres")
+	failed += _save_slide_crawl()
 	failed += _save(_walk(), MOVEMENT + "walk_configuration.tres")
 	failed += _save(_run(), MOVEMENT + "run_configuration.tres")
 	quit(failed)
@@ -177,6 +178,69 @@ func _crouching() -> UltraDriverLayerSet:
 	balancing.left_hand_position = _ls(_v([_const_v(Vector3(-0.4, 0.5, 0)), _damp_v(10)]))
 	balancing.right_hand_position = _ls(_v([_const_v(Vector3(0.4, 0.5, 0)), _damp_v(10)]))
 	return _layer_set("Crouching", [base, balancing])
+
+
+#endregion
+
+
+#region Slide and Crawl (issue 5)
+## Sliding and Crawling (SPEC §8.13, §8.14): their presets, kept apart so the block merges on
+## its own.
+func _save_slide_crawl() -> int:
+	var failed := 0
+	failed += _save(_sliding(), STATES + "sliding.tres")
+	failed += _save(_crawling(), STATES + "crawling.tres")
+	return failed
+
+
+func _sliding() -> UltraDriverLayer:
+	var base := _layer("Sliding")
+	base.core_y_offset = _f([_const(-0.8), _damp(30)])
+	base.core_z_offset = _f([_const(0.4), _damp()])
+	base.core_tilt = _slope_f(_f([_angle(45), _angle_damp()]))
+	base.left_foot_position = _ls(_slope_v(_v([_const_v(Vector3(0.2, 0, 0)), _damp_v()])))
+	base.right_foot_position = _ls(_slope_v(_v([_const_v(Vector3(0.05, 0, -0.4)), _damp_v()])))
+	base.left_knee_y_rotation = _f([_angle(-20), _angle_damp()])
+	base.left_hand_position = _ls(_slope_v(_v([_const_v(Vector3(-0.3, 0, 0.7)), _damp_v()])))
+	base.right_hand_position = _ls(_slope_v(_v([_const_v(Vector3(0.4, 0.4, 0.35)), _damp_v()])))
+	base.right_elbow_y_rotation = _f([_angle(-75), _angle_damp()])
+	return base
+
+
+func _crawling() -> UltraDriverLayerSet:
+	# Core Y and Z: damping towards the targets the state sets (the crawl's low hips).
+	var base := _layer("Base")
+	base.core_y_offset = _f([_damp(5)])
+	base.core_z_offset = _f([_damp()])
+	base.core_tilt = _f([_angle_add(-80), _angle_damp(12)])
+	base.spine_curl = _f([_angle(-20), _angle_damp()])
+	base.left_foot_position = _fti(UltraVector3CodeControlledDriver.new())
+	base.right_foot_position = _fti(UltraVector3CodeControlledDriver.new())
+	base.left_knee_y_rotation = _f([_angle(-30), _angle_damp()])
+	base.right_knee_y_rotation = _f([_angle(30), _angle_damp()])
+	base.left_hand_position = _ls(_v([_const_v(Vector3(-0.225, 0.95, 0)), _damp_v(10)]))
+	base.right_hand_position = _ls(_v([_const_v(Vector3(0.25, 0.95, -0.055)), _damp_v(10)]))
+	base.left_elbow_y_rotation = _f([_angle(5), _angle_damp()])
+	base.right_elbow_y_rotation = _f([_angle(-5), _angle_damp()])
+	return _layer_set("Crawling", [base])
+
+
+func _slope_f(inner: UltraFloatDriver) -> UltraFloatSlopeAngleTransformer:
+	var driver := UltraFloatSlopeAngleTransformer.new()
+	driver.inner = inner
+	return driver
+
+
+func _slope_v(inner: UltraVector3Driver) -> UltraVector3SlopeAngleTransformer:
+	var driver := UltraVector3SlopeAngleTransformer.new()
+	driver.inner = inner
+	return driver
+
+
+func _angle_add(degrees: float) -> UltraFloatAngleAdditionFunction:
+	var function := UltraFloatAngleAdditionFunction.new()
+	function.angle = deg_to_rad(degrees)
+	return function
 
 
 #endregion

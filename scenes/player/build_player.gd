@@ -100,6 +100,7 @@ func _build() -> ParkourPlayer:
 	(soft.get_node("TimeDuration") as UltraTimeDurationHelper).duration = 0.45
 	soft.body_movement_curve = _curve([[0.0, 0.0], [0.6, 0.45], [1.0, 0.6]])
 	_state(states, ParkourCrouching.new(), "Crouching", ["physics", "rotation", "crouch"], CROUCHED)
+	_add_slide_crawl(abilities, states)
 
 	var model := (
 		(load(MANNEQUIN) as PackedScene).instantiate(PackedScene.GEN_EDIT_STATE_INSTANCE)
@@ -175,6 +176,50 @@ func _state(
 		load(PRESETS + state_name.to_snake_case() + ".tres") as UltraDriverLayerBase
 	)
 	return state
+
+
+#region Slide and Crawl (issue 5)
+## Adds the Slide and Crawl abilities and the Sliding and Crawling states (SPEC §8.13, §8.14),
+## each with a low capsule (kept in the scene): the slide's under a 0.9 m bar, the crawl's in a
+## 0.6 m vent.
+func _add_slide_crawl(abilities: Node, states: Node) -> void:
+	_add(abilities, ParkourSlide.new(), "Slide")
+	_add(abilities, ParkourCrawl.new(), "Crawl")
+	var sliding := _state(states, ParkourSliding.new(), "Sliding", ["time", "physics"])
+	(sliding.get_node("TimeDuration") as UltraTimeDurationHelper).duration = 1.0
+	(sliding.get_node("Colliders") as UltraCollidersHelper).collider_set = _low_capsule(
+		0.25, 0.3, 0.8
+	)
+	var crawling := (
+		_state(states, ParkourCrawling.new(), "Crawling", ["physics", "rotation", "crouch"])
+		as ParkourCrawling
+	)
+	crawling.snap_curve = _curve([[0.0, 0.0], [0.5, 0.6], [1.0, 1.0]])
+	crawling.snap_y_offset_curve = _curve([[0.0, 0.0], [0.45, 0.07], [1.0, 0.0]])
+	(crawling.get_node("Colliders") as UltraCollidersHelper).collider_set = _low_capsule(
+		0.2, 0.15, 0.55
+	)
+	var room := crawling.get_node("Crouching") as UltraCrouchingHelper
+	var sphere := SphereShape3D.new()
+	sphere.radius = 0.3
+	room.stand_up_check_shape = sphere
+	room.stand_up_check_transform = Transform3D(Basis.IDENTITY, Vector3(0.0, 0.65, 0.0))
+	room.stand_up_check_motion = Vector3(0.0, 0.85, 0.0)
+
+
+## A vertical capsule of [param radius] from [param bottom] to [param top] metres above the feet.
+func _low_capsule(radius: float, bottom: float, top: float) -> UltraPlayerColliderSet:
+	var capsule := CapsuleShape3D.new()
+	capsule.radius = radius
+	capsule.height = top - bottom
+	var collider := UltraPlayerCollider.new()
+	collider.shape = capsule
+	collider.offset = Vector3(0.0, (bottom + top) * 0.5, 0.0)
+	var items: Array[UltraPlayerCollider] = [collider]
+	return UltraPlayerColliderSet.create(items)
+
+
+#endregion
 
 
 func _rotation_config() -> UltraNaturalBodyRotationConfig:
