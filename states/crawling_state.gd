@@ -24,6 +24,10 @@ extends ParkourState
 ## The four limbs; neighbours share a side or a girdle, the opposite limb is the diagonal one.
 enum Limb { LEFT_ARM, RIGHT_ARM, LEFT_LEG, RIGHT_LEG }
 
+const _NEIGHBOURS: Array[Array] = [[1, 2], [0, 3], [0, 3], [1, 2]]
+const _OPPOSITE: Array[int] = [3, 2, 1, 0]
+const _NAMES: Array[String] = ["left_arm", "right_arm", "left_leg", "right_leg"]
+
 
 ## Base of a limb's data.
 class LimbData:
@@ -101,10 +105,6 @@ var limbs: Array[LimbData] = []
 var detected_floor := Plane(Vector3.UP, 0.0)
 ## Touch-downs since the state entered.
 var touch_downs := 0
-
-const _NEIGHBOURS: Array[Array] = [[1, 2], [0, 3], [0, 3], [1, 2]]
-const _OPPOSITE: Array[int] = [3, 2, 1, 0]
-const _NAMES: Array[String] = ["left_arm", "right_arm", "left_leg", "right_leg"]
 
 
 ## Stands up when the Crouching helper finds room (crouch released) → Moving.

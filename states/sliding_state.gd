@@ -36,7 +36,7 @@ extends ParkourState
 ## The horizontal speed the slide leaves with at most, m/s.
 @export_range(0.0, 30.0, 0.1, "or_greater", "suffix:m/s") var exit_velocity_limit := 2.0
 ## The downhill slope from which the slide keeps (and gains) its speed.
-@export_range(0.0, 89.0, 0.1, "radians_as_degrees") var maintain_speed_slope_angle := deg_to_rad(8.0)
+@export_range(0, 89, 0.1, "radians_as_degrees") var maintain_speed_slope_angle := deg_to_rad(8.0)
 @export_group("Surface")
 ## The steepest surface a ray counts as slidable.
 @export_range(0.0, 89.0, 0.1, "radians_as_degrees") var max_slope_angle := deg_to_rad(45.0)
