@@ -129,3 +129,18 @@ func test_the_body_height_comes_from_the_detected_floor() -> void:
 		Vector3(0, 0, 0), Vector3(0, 2, 0), Vector3.RIGHT, Plane(Vector3.UP, 0.5), PI / 4.0
 	)
 	assert_eq(wall.d, 0.5, "a vertical plane is no floor: the old one stays")
+
+
+func test_the_course_section_vent_is_crawled_through() -> void:
+	var section := add_scene("res://scenes/levels/parkour_slide_crawl.tscn") as Node3D
+	section.set(&"with_floor", true)
+	var at: Vector3 = section.call(&"spawn_point", "Vent")
+	await spawn(at)
+	hold(&"crouch")
+	hold(&"move_forward")
+	var through := await step_until(
+		func() -> bool: return player.global_position.z < at.z - 5.6, 600
+	)
+	assert_true(through, "crawled through the section's vent (z %.2f)" % player.global_position.z)
+	assert_eq(state(), "Crawling")
+	assert_no_engine_errors()

@@ -140,3 +140,17 @@ func test_the_friction_comes_from_the_physics_material() -> void:
 	body.physics_material_override.friction = 0.25
 	assert_eq(ParkourSliding.surface_friction(body), 0.25)
 	body.free()
+
+
+func test_the_course_section_bar_is_passed_by_a_slide() -> void:
+	var section := add_scene("res://scenes/levels/parkour_slide_crawl.tscn") as Node3D
+	section.set(&"with_floor", true)
+	var at: Vector3 = section.call(&"spawn_point", "SlideBar")
+	assert_has(section.call(&"spawn_names") as PackedStringArray, "IceRamp")
+	await spawn(at)
+	await _run_and_slide(at.z - 5.0)
+	var passed := await step_until(
+		func() -> bool: return state() != "Sliding" or player.global_position.z < at.z - 8.5, 120
+	)
+	assert_true(passed and state() == "Sliding", "slid under the section's bar (%s)" % state())
+	assert_no_engine_errors()
