@@ -38,7 +38,13 @@ func test_double_tap_within_the_delay_rolls() -> void:
 	var start_z := player.global_position.z
 	var crouched := await until_state("Crouching", 90)
 	assert_true(crouched, "ends crouched: %s" % [states])
-	assert_true(went_through(["Crouching", "Rolling", "Crouching"]), "%s" % [states])
+	# The first tap of a double tap already starts Crawling (movement input while crouched), so
+	# the roll starts from Crouching or from that first crawl step.
+	var rolled_at := states.find("Rolling")
+	assert_has(
+		["Crouching", "Crawling"], states[rolled_at - 1], "rolls from crouched: %s" % [states]
+	)
+	assert_true(went_through(["Rolling", "Crouching"]), "%s" % [states])
 	assert_lt(player.global_position.z, start_z - 1.0, "rolled forward")
 	assert_almost_eq(player.global_position.y, 0.0, 0.02, "on the floor")
 	assert_all_finite()
