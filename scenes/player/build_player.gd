@@ -135,6 +135,13 @@ func _build() -> ParkourPlayer:
 	label.add_theme_color_override(&"font_outline_color", Color.BLACK)
 	label.add_theme_constant_override(&"outline_size", 6)
 	_root.hud_label = label
+	# F5 plays the last 30 s back on a copy of the mannequin; F3 the overlay; F4 the casts drawn.
+	var debug_replay := _add(_root, UltraDebugReplay.new(), "DebugReplay") as UltraDebugReplay
+	debug_replay.recorder = recorder
+	debug_replay.model_scene = load(MANNEQUIN) as PackedScene
+	var overlay := _add(hud, UltraDebugOverlay.new(), "DebugOverlay") as UltraDebugOverlay
+	overlay.recorder = recorder
+	overlay.visible = false
 	return _root
 
 
