@@ -13,7 +13,8 @@ extends SceneTree
 ## [code]{"hold": [actions], "frames": n}[/code] (exactly these actions held for n frames: one
 ## held by two steps in a row stays pressed, a new one is seen as just pressed in its first
 ## frame; [code]"press"[/code] is the same with one action), [code]{"look": Vector2(pixels)}[/code]
-## (mouse motion) and [code]{"shot": name}[/code].
+## (mouse motion), [code]{"call": method}[/code] (calls the scene root's method, for a step a
+## player would do with the mouse) and [code]{"shot": name}[/code].
 ## [br]With [code]--replay=<path>[/code] the tour is also recorded (the scene's own
 ## [UltraReplayRecorder], or one added to its first entity) and saved there: a demo replay.
 
@@ -62,6 +63,9 @@ func _run() -> void:
 			var held: Variant = step.get("hold", step.get("press"))
 			_set_held(held as Array if held is Array else [held])
 			await _frames(step.get("frames", 1) as int)
+		if step.has("call"):
+			scene.call(str(step["call"]))
+			await process_frame
 		if step.has("look"):
 			var motion := InputEventMouseMotion.new()
 			motion.relative = step["look"] as Vector2

@@ -1,0 +1,145 @@
+extends Node3D
+## Tutorial 09's scene: two obstacles of the same height — a box you can vault and a 45° ridge you
+## cannot — and the player with its debug replay. Jump at the ridge, then find out why no vault
+## happened: live with F4, in the replay with F5, or in the editor's Replay dock after F6.
+
+const PLAYER := preload("res://scenes/player/player.tscn")
+const GRID := preload("res://scenes/materials/grid.gdshader")
+## Where the obstacles' near faces are, along −Z from the start.
+const EDGE_Z := -1.4
+const HELP := (
+	"[b]Tutorial 09 — replay and debugging[/b]\n"
+	+ "Run at the [color=#ffca5f]ridge[/color] (left) and jump: no vault. Why? [b]F4[/b] draws the"
+	+ " casts (green did what they were meant to, red did not), [b]F5[/b] plays the last 30 s back"
+	+ " (pause, step, Debug ▾ → Overlay, hover a red ray), [b]F6[/b] saves them for the editor's"
+	+ " Replay dock. The [color=#8eef97]box[/color] (right) is as high: there the vault works."
+)
+
+## The player.
+var player: ParkourPlayer
+
+@onready var _help: RichTextLabel = %Help
+
+
+func _ready() -> void:
+	UltraInputActions.ensure_registered()
+	_build_level()
+	player = PLAYER.instantiate() as ParkourPlayer
+	player.position = Vector3(-1.5, 0.0, 0.0)
+	player.name = "Player"
+	add_child(player)
+	_help.text = HELP
+
+
+## The scripted input `make shots` plays: a refused vault at the ridge, the live drawing, then the
+## replay with its overlay.
+func tour_steps() -> Array[Dictionary]:
+	return [
+		{"wait": 20},
+		{"call": "draw_casts_on"},
+		{"hold": ["move_forward"], "frames": 14},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 9},
+		{
+			"shot": "refused_live",
+			"picture": "res://tutorials/09_replay_and_debugging/images/refused_live.jpg"
+		},
+		{"hold": ["move_forward"], "frames": 40},
+		{"call": "open_replay_at_the_jump"},
+		{"wait": 2},
+		{
+			"shot": "replay_overlay",
+			"picture": "res://tutorials/09_replay_and_debugging/images/replay_overlay.jpg"
+		},
+	]
+
+
+## Turns the live drawing of the frame's casts on (what F4 does).
+func draw_casts_on() -> void:
+	var overlay := player.get_node("HUD/DebugOverlay") as UltraDebugOverlay
+	overlay.draw_live = true
+	overlay.visible = true
+
+
+## Plays the debug replay back (what F5 does), stops at the frame of the refused vault, shows the
+## overlay and the casts, and puts the refusing ray in the Extra Data panel (what hovering does).
+func open_replay_at_the_jump() -> void:
+	var debug_replay := player.get_node("DebugReplay") as UltraDebugReplay
+	if not debug_replay.start_playback():
+		return
+	var playback := debug_replay.playback
+	playback.pause()
+	var frame_index := find_refusal(playback.replay)
+	playback.seek(frame_index)
+	debug_replay.replay_camera.orbit_yaw = 2.3
+	debug_replay.replay_camera.distance = 3.2
+	debug_replay.ui.debug_option_toggled.emit(UltraReplayUI.DebugOption.OVERLAY, true)
+	debug_replay.ui.debug_option_toggled.emit(UltraReplayUI.DebugOption.DEBUG_DRAW, true)
+	debug_replay.overlay.set_hovered_cast(refusing_cast(playback.get_current_frame()))
+
+
+## The first recorded frame with a failed vault cast (the refusal), or the last frame.
+static func find_refusal(replay: UltraReplay) -> int:
+	for i in replay.frame_count():
+		if not refusing_cast(replay.get_frame(i)).is_empty():
+			return i
+	return maxi(replay.frame_count() - 1, 0)
+
+
+## A failed vault cast of [param frame] (plain cast data), or an empty dictionary.
+static func refusing_cast(frame: UltraReplayFrame) -> Dictionary:
+	if frame == null:
+		return {}
+	for cast: Variant in frame.player.get("casts", []) as Array:
+		var data := cast as Dictionary
+		if (
+			data != null
+			and str(data.get("id", "")).begins_with("vault/")
+			and data.get("success") == false
+		):
+			return data
+	return {}
+
+
+func _build_level() -> void:
+	_box("Floor", Vector3(12, 1, 14), Vector3(0, -0.5, -3), Vector3.ZERO, Color(0.36, 0.38, 0.42))
+	# Both about 1 m high; the ridge is a box turned 45° about X, its faces steeper than 30°.
+	_box(
+		"Ridge",
+		Vector3(2, 1.2, 1.2),
+		Vector3(-1.5, 0.2, EDGE_Z - 0.65),
+		Vector3(PI / 4, 0, 0),
+		Color(0.85, 0.62, 0.3)
+	)
+	_box(
+		"Box",
+		Vector3(2, 1, 1.5),
+		Vector3(1.5, 0.5, EDGE_Z - 0.75),
+		Vector3.ZERO,
+		Color(0.35, 0.7, 0.45)
+	)
+
+
+func _box(
+	box_name: String, size: Vector3, at: Vector3, rotation_euler: Vector3, color: Color
+) -> void:
+	var body := StaticBody3D.new()
+	body.name = box_name
+	body.position = at
+	body.rotation = rotation_euler
+	var shape := CollisionShape3D.new()
+	var box_shape := BoxShape3D.new()
+	box_shape.size = size
+	shape.shape = box_shape
+	body.add_child(shape)
+	var mesh := MeshInstance3D.new()
+	var box_mesh := BoxMesh.new()
+	box_mesh.size = size
+	var material := ShaderMaterial.new()
+	material.shader = GRID
+	material.set_shader_parameter(&"base_color", color)
+	material.set_shader_parameter(&"line_color", color.darkened(0.3))
+	box_mesh.material = material
+	mesh.mesh = box_mesh
+	body.add_child(mesh)
+	add_child(body)
