@@ -21,6 +21,12 @@ extends UltraComponentHelper
 ## [member channels_provider] from code.
 ## [br][br]The runtime values of the drivers (targets set from code, time left, previous
 ## transforms) live in this helper's [member context], so one preset can serve many players.
+## [br][br]The helper remembers its layer tree between frames: the pieces by kind and each
+## channel's driver. It forgets them when they may have changed: when any piece of the tree emits
+## [signal Resource.changed] (an edit in the inspector reaches the next frame), when a layer is
+## toggled or chosen in [member context] ([method set_layer_enabled], [method select_layer], or
+## the layer's own [code]set_enabled[/code] / [code]select[/code] with this context), when
+## [member driver_layer] is replaced and when the drivers are reset (state enter).
 
 ## Emitted after every channel was driven this frame.
 signal channels_driven(channels: UltraAnimationChannels)
@@ -30,6 +36,7 @@ signal channels_driven(channels: UltraAnimationChannels)
 @export var driver_layer: UltraDriverLayerBase:
 	set(value):
 		driver_layer = value
+		_forget_pieces()
 		update_configuration_warnings()
 ## A node whose [code]animation_channels[/code] the helper writes (empty: the entity's channels).
 @export_node_path("Node") var channels_node: NodePath
@@ -46,6 +53,26 @@ var body_transform_provider: Callable
 var context := UltraDriverContext.new()
 ## The frames driven since the state last entered (0 on enter).
 var frames_driven := 0
+
+# The layer tree, remembered by kind (see the class description).
+var _cached_layer: UltraDriverLayerBase
+var _pieces: Array[UltraDriverResource] = []
+var _local_space: Array[UltraVector3LocalSpaceTransformer] = []
+var _float_curves: Array[UltraFloatTimeCurveFunction] = []
+var _vector_curves: Array[UltraVector3TimeCurveFunction] = []
+var _uneven: Array[UltraFloatUnevenGroundTransformer] = []
+var _float_slopes: Array[UltraFloatSlopeAngleTransformer] = []
+var _vector_slopes: Array[UltraVector3SlopeAngleTransformer] = []
+var _pieces_valid := false
+# Each channel's driver, by channel (null where the channel is of the other type).
+var _float_drivers: Array[UltraFloatDriver] = []
+var _vector_drivers: Array[UltraVector3Driver] = []
+var _drivers_valid := false
+# The context's choice version the drivers were looked up at.
+var _drivers_choices := -1
+# Whether the host has a `progress` property (looked up once per host).
+var _progress_host: Node
+var _host_has_progress := false
 
 
 #region Public API
@@ -67,23 +94,16 @@ func animate(delta: float) -> void:
 	var channels := get_channels()
 	if driver_layer == null or channels == null:
 		return
-	var body := get_body_transform()
-	for piece in UltraDriverResource.collect(driver_layer):
-		if piece is UltraVector3LocalSpaceTransformer:
-			(piece as UltraVector3LocalSpaceTransformer).set_body_transform(body, context)
-	var progress := _host_progress()
-	if not is_nan(progress):
-		set_progress(progress)
-	for channel: UltraAnimationChannels.Channel in UltraAnimationChannels.Channel.values():
-		var channel_name := UltraAnimationChannels.NAMES[channel]
-		if UltraAnimationChannels.is_vector3(channel):
-			var vector_driver := driver_layer.get_vector3_driver(channel, context)
-			var vector_value: Vector3 = channels.get(channel_name)
-			channels.set(channel_name, vector_driver.drive(vector_value, delta, context))
-		else:
-			var float_driver := driver_layer.get_float_driver(channel, context)
-			var float_value: float = channels.get(channel_name)
-			channels.set(channel_name, float_driver.drive(float_value, delta, context))
+	_ensure_drivers()
+	if not _local_space.is_empty():
+		var body := get_body_transform()
+		for transformer in _local_space:
+			transformer.set_body_transform(body, context)
+	if not (_float_curves.is_empty() and _vector_curves.is_empty()):
+		var progress := _host_progress()
+		if not is_nan(progress):
+			set_progress(progress)
+	_drive_channels(channels, delta)
 	frames_driven += 1
 	channels.updated.emit()
 	channels_driven.emit(channels)
@@ -95,6 +115,7 @@ func reset_drivers() -> void:
 		driver_layer.reset(context)
 	context.clear()
 	frames_driven = 0
+	_drivers_valid = false
 
 
 ## The body transform given to the local-space transformers this frame.
@@ -105,6 +126,9 @@ func get_body_transform() -> Transform3D:
 	var owner_entity: Node = host.entity if host != null else null
 	if owner_entity == null:
 		return Transform3D()
+	var player := owner_entity as UltraPlayer
+	if player != null:
+		return player.body_transform
 	if &"body_transform" in owner_entity:
 		var own: Variant = owner_entity.get(&"body_transform")
 		if own is Transform3D:
@@ -117,48 +141,65 @@ func get_body_transform() -> Transform3D:
 
 ## The driver animating [param channel] now (the layer's override or the damp-to-zero default).
 func get_driver(channel: UltraAnimationChannels.Channel) -> UltraDriverResource:
-	return null if driver_layer == null else driver_layer.get_channel_driver(channel, context)
+	if driver_layer == null:
+		return null
+	_ensure_drivers()
+	if UltraAnimationChannels.is_vector3(channel):
+		return _vector_drivers[channel]
+	return _float_drivers[channel]
 
 
 ## Sets the target of [param channel]'s driver for this helper ([code]default_target[/code] from
 ## code): a float, or a [Vector3] for the position channels.
 func set_target(channel: UltraAnimationChannels.Channel, value: Variant) -> void:
-	var driver := get_driver(channel)
-	if driver is UltraFloatDriver and (value is float or value is int):
-		var number: float = value
-		(driver as UltraFloatDriver).set_target(number, context)
-	elif driver is UltraVector3Driver and value is Vector3:
-		(driver as UltraVector3Driver).set_target(value as Vector3, context)
+	if driver_layer == null:
+		return
+	_ensure_drivers()
+	if value is Vector3:
+		var vector_driver := _vector_drivers[channel]
+		if vector_driver != null:
+			vector_driver.set_target(value as Vector3, context)
+	elif value is float or value is int:
+		var float_driver := _float_drivers[channel]
+		if float_driver != null:
+			var number: float = value
+			float_driver.set_target(number, context)
 
 
 ## The pieces of the layer tree whose script is or extends [param type].
 func get_drivers_of_type(type: Script) -> Array[UltraDriverResource]:
-	return UltraDriverResource.collect_of_type(driver_layer, type)
+	_ensure_pieces()
+	var found: Array[UltraDriverResource] = []
+	for piece in _pieces:
+		if is_instance_of(piece, type):
+			found.append(piece)
+	return found
 
 
 ## Gives every time-curve function of the layer tree [param progress] (0 → 1). Done every frame
 ## from the state's [code]progress[/code] when it has one.
 func set_progress(progress: float) -> void:
-	for piece in UltraDriverResource.collect(driver_layer):
-		if piece is UltraFloatTimeCurveFunction:
-			(piece as UltraFloatTimeCurveFunction).set_progress(progress, context)
-		elif piece is UltraVector3TimeCurveFunction:
-			(piece as UltraVector3TimeCurveFunction).set_progress(progress, context)
+	_ensure_pieces()
+	for curve in _float_curves:
+		curve.set_progress(progress, context)
+	for vector_curve in _vector_curves:
+		vector_curve.set_progress(progress, context)
 
 
 ## Gives every uneven-ground transformer of the layer tree the state's ground adjustment.
 func set_ground_adjustment(adjustment: float) -> void:
-	for piece in get_drivers_of_type(UltraFloatUnevenGroundTransformer):
-		(piece as UltraFloatUnevenGroundTransformer).set_ground_adjustment(adjustment, context)
+	_ensure_pieces()
+	for transformer in _uneven:
+		transformer.set_ground_adjustment(adjustment, context)
 
 
 ## Gives every slope-angle transformer (float and Vector3) of the layer tree the slope angle.
 func set_slope_angle(angle: float) -> void:
-	for piece in UltraDriverResource.collect(driver_layer):
-		if piece is UltraFloatSlopeAngleTransformer:
-			(piece as UltraFloatSlopeAngleTransformer).set_slope_angle(angle, context)
-		elif piece is UltraVector3SlopeAngleTransformer:
-			(piece as UltraVector3SlopeAngleTransformer).set_slope_angle(angle, context)
+	_ensure_pieces()
+	for transformer in _float_slopes:
+		transformer.set_slope_angle(angle, context)
+	for vector_transformer in _vector_slopes:
+		vector_transformer.set_slope_angle(angle, context)
 
 
 ## Enables or disables [param layer] (a toggleable layer of the tree) for this helper.
@@ -188,13 +229,106 @@ func _post_physics_process(delta: float) -> void:
 
 ## The host state's [code]progress[/code], or NAN when it has none.
 func _host_progress() -> float:
-	if host == null or not &"progress" in host:
+	if host != _progress_host:
+		_progress_host = host
+		_host_has_progress = host != null and &"progress" in host
+	if not _host_has_progress:
 		return NAN
 	var progress: Variant = host.get(&"progress")
 	if progress is float or progress is int:
 		var number: float = progress
 		return number
 	return NAN
+
+
+#region The remembered layer tree
+func _ensure_pieces() -> void:
+	if _pieces_valid and _cached_layer == driver_layer:
+		return
+	_forget_pieces()
+	_cached_layer = driver_layer
+	_pieces = UltraDriverResource.collect(driver_layer)
+	for piece in _pieces:
+		piece.changed.connect(_on_piece_changed)
+		if piece is UltraVector3LocalSpaceTransformer:
+			_local_space.append(piece as UltraVector3LocalSpaceTransformer)
+		elif piece is UltraFloatUnevenGroundTransformer:
+			_uneven.append(piece as UltraFloatUnevenGroundTransformer)
+		elif piece is UltraFloatTimeCurveFunction:
+			_float_curves.append(piece as UltraFloatTimeCurveFunction)
+		elif piece is UltraVector3TimeCurveFunction:
+			_vector_curves.append(piece as UltraVector3TimeCurveFunction)
+		if piece is UltraFloatSlopeAngleTransformer:
+			_float_slopes.append(piece as UltraFloatSlopeAngleTransformer)
+		elif piece is UltraVector3SlopeAngleTransformer:
+			_vector_slopes.append(piece as UltraVector3SlopeAngleTransformer)
+	_pieces_valid = true
+	_drivers_valid = false
+
+
+func _ensure_drivers() -> void:
+	_ensure_pieces()
+	if _drivers_valid and _drivers_choices == context.choice_version:
+		return
+	_float_drivers.resize(UltraAnimationChannels.NAMES.size())
+	_vector_drivers.resize(UltraAnimationChannels.NAMES.size())
+	for channel: UltraAnimationChannels.Channel in UltraAnimationChannels.Channel.values():
+		var driver := driver_layer.get_channel_driver(channel, context)
+		_float_drivers[channel] = driver as UltraFloatDriver
+		_vector_drivers[channel] = driver as UltraVector3Driver
+	_drivers_valid = true
+	_drivers_choices = context.choice_version
+
+
+func _forget_pieces() -> void:
+	for piece in _pieces:
+		if is_instance_valid(piece) and piece.changed.is_connected(_on_piece_changed):
+			piece.changed.disconnect(_on_piece_changed)
+	_pieces.clear()
+	_local_space.clear()
+	_float_curves.clear()
+	_vector_curves.clear()
+	_uneven.clear()
+	_float_slopes.clear()
+	_vector_slopes.clear()
+	_cached_layer = null
+	_pieces_valid = false
+	_drivers_valid = false
+
+
+func _on_piece_changed() -> void:
+	_pieces_valid = false
+	_drivers_valid = false
+
+
+## Drives every channel once, with typed reads and writes (the drivers are remembered).
+func _drive_channels(c: UltraAnimationChannels, delta: float) -> void:
+	var f := _float_drivers
+	var v := _vector_drivers
+	var ctx := context
+	c.core_x_offset = f[0].drive(c.core_x_offset, delta, ctx)
+	c.core_y_offset = f[1].drive(c.core_y_offset, delta, ctx)
+	c.core_z_offset = f[2].drive(c.core_z_offset, delta, ctx)
+	c.core_tilt = f[3].drive(c.core_tilt, delta, ctx)
+	c.core_lean = f[4].drive(c.core_lean, delta, ctx)
+	c.spine_twist = f[5].drive(c.spine_twist, delta, ctx)
+	c.spine_curl = f[6].drive(c.spine_curl, delta, ctx)
+	c.left_foot_position = v[7].drive(c.left_foot_position, delta, ctx)
+	c.right_foot_position = v[8].drive(c.right_foot_position, delta, ctx)
+	c.left_knee_y_rotation = f[9].drive(c.left_knee_y_rotation, delta, ctx)
+	c.right_knee_y_rotation = f[10].drive(c.right_knee_y_rotation, delta, ctx)
+	c.left_hand_position = v[11].drive(c.left_hand_position, delta, ctx)
+	c.right_hand_position = v[12].drive(c.right_hand_position, delta, ctx)
+	c.left_elbow_y_rotation = f[13].drive(c.left_elbow_y_rotation, delta, ctx)
+	c.right_elbow_y_rotation = f[14].drive(c.right_elbow_y_rotation, delta, ctx)
+
+
+func _exit_tree() -> void:
+	_forget_pieces()
+	super()
+
+
+#endregion
 
 
 func _get_helper_warnings(_candidate_host: UltraComponent) -> PackedStringArray:

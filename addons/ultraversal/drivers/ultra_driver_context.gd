@@ -14,6 +14,10 @@ extends RefCounted
 
 static var _default: UltraDriverContext
 
+## Counts the changes of which layer is used in this context (a layer toggled or chosen, the
+## context cleared), so a user that remembers its drivers knows when to look them up again.
+var choice_version := 0
+
 ## Piece instance id → Dictionary of its runtime values.
 var _data: Dictionary = {}
 
@@ -29,9 +33,11 @@ static func get_default() -> UltraDriverContext:
 ## read and write it directly.
 func data_for(piece: Object) -> Dictionary:
 	var id := piece.get_instance_id()
-	if not _data.has(id):
-		_data[id] = {}
-	var data: Dictionary = _data[id]
+	var found: Variant = _data.get(id)
+	if found != null:
+		return found
+	var data := {}
+	_data[id] = data
 	return data
 
 
@@ -42,12 +48,19 @@ func has_data(piece: Object) -> bool:
 
 ## Forgets the runtime values of [param piece].
 func erase(piece: Object) -> void:
-	_data.erase(piece.get_instance_id())
+	if _data.erase(piece.get_instance_id()):
+		choice_version += 1
 
 
 ## Forgets every runtime value (every piece starts afresh).
 func clear() -> void:
 	_data.clear()
+	choice_version += 1
+
+
+## Records that a layer choice changed here (see [member choice_version]).
+func note_choice_changed() -> void:
+	choice_version += 1
 
 
 ## How many pieces have runtime values here.

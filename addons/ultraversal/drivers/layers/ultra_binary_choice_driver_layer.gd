@@ -27,7 +27,9 @@ extends UltraDriverLayerBase
 
 ## Chooses [member layer_b] ([code]true[/code]) or [member layer_a] for this user.
 func select(use_layer_b: bool, context: UltraDriverContext = null) -> void:
-	resolve_context(context).data_for(self)[&"selected"] = use_layer_b
+	var resolved := resolve_context(context)
+	resolved.data_for(self)[&"selected"] = use_layer_b
+	resolved.note_choice_changed()
 
 
 ## Whether this user uses [member layer_b] ([member selected_layer] until [method select]).

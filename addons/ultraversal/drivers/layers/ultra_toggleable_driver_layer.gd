@@ -18,7 +18,9 @@ extends UltraDriverLayer
 
 ## Enables or disables the layer for this user.
 func set_enabled(enabled: bool, context: UltraDriverContext = null) -> void:
-	resolve_context(context).data_for(self)[&"enabled"] = enabled
+	var resolved := resolve_context(context)
+	resolved.data_for(self)[&"enabled"] = enabled
+	resolved.note_choice_changed()
 
 
 ## Whether the layer is enabled for this user ([member is_enabled] until set).
