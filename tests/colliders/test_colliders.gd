@@ -229,6 +229,45 @@ func test_two_players_sharing_one_set_keep_separate_shape_owners() -> void:
 	assert_eq(shared.colliders.size(), 1, "the shared resource is unchanged")
 
 
+func _head_set(radius: float) -> UltraPlayerColliderSet:
+	return UltraPlayerColliderSet.create(
+		(
+			[UltraPlayerCollider.create(_sphere(radius), UltraPlayerCollider.Slot.HEAD)]
+			as Array[UltraPlayerCollider]
+		)
+	)
+
+
+func test_a_disabled_collider_set_is_not_moved_by_new_slots() -> void:
+	var a := _state_with("Standing", _head_set(0.2), true)
+	var b := _state_with("Crouching", _head_set(0.3), false)
+	var player := level.add_player(Vector3.ZERO, [a, b] as Array[UltraState], false)
+	await step_physics(1)
+	var reg_b := _helper(b).registration
+	var updates_before := reg_b.updates
+	var reg_a_before := _helper(a).registration.updates
+	player.set_body_slots({UltraPlayerCollider.Slot.HEAD: Transform3D(Basis.IDENTITY, Vector3.UP)})
+	assert_eq(reg_b.updates, updates_before, "the inactive state's shapes stay where they were")
+	assert_eq(_helper(a).registration.updates, reg_a_before + 1, "the active state's shapes move")
+
+
+func test_a_newly_enabled_collider_set_matches_the_slots_at_once() -> void:
+	var a := _state_with("Standing", _head_set(0.2), true)
+	var b := _state_with("Crouching", _head_set(0.3), false)
+	var player := level.add_player(Vector3.ZERO, [a, b] as Array[UltraState], false)
+	await step_physics(1)
+	var head := Transform3D(Basis(Vector3.UP, 0.5), Vector3(0.1, 1.4, -0.2))
+	player.set_body_slots({UltraPlayerCollider.Slot.HEAD: head})
+	a.switch_state(b)
+	var owner_id := _helper(b).registration.owner_ids()[0]
+	assert_false(player.is_shape_owner_disabled(owner_id), "enabled on enter")
+	var placed := player.shape_owner_get_transform(owner_id)
+	assert_vector3_near(placed.origin, head.origin, 1e-6, "at the slots published while disabled")
+	assert_quaternion_near(
+		placed.basis.get_rotation_quaternion(), head.basis.get_rotation_quaternion(), 1e-6
+	)
+
+
 func test_helper_removes_its_owners_when_it_leaves() -> void:
 	var state := _state_with("Idle", _capsule_set(), true)
 	var player := level.add_player(Vector3.ZERO, [state] as Array[UltraState], false)

@@ -141,6 +141,35 @@ func to_dictionary() -> Dictionary:
 	return data
 
 
+## The record as plain data, for the replay: [code]UltraReplayFrame.plain(to_dictionary())
+## [/code], built directly (no intermediate dictionary; the recorder calls it for every cast of
+## every frame).
+func to_plain() -> Dictionary:
+	var data := {
+		"id": id,
+		"kind": kind,
+		"hit": hit,
+		"hit_intended": hit_intended,
+		"success": success,
+		"inside": inside,
+		"point": [point.x, point.y, point.z],
+		"normal": [normal.x, normal.y, normal.z],
+		"physics_frame": physics_frame,
+	}
+	match kind:
+		Kind.RAY:
+			data["from"] = [from.x, from.y, from.z]
+			data["to"] = [to.x, to.y, to.z]
+		_:
+			data["transform"] = UltraReplayFrame.plain(transform)
+			data["shape"] = UltraReplayFrame.plain(describe_shape(shape))
+			if kind == Kind.MOTION:
+				data["motion"] = [motion.x, motion.y, motion.z]
+				data["safe_fraction"] = safe_fraction
+				data["unsafe_fraction"] = unsafe_fraction
+	return data
+
+
 ## A short plain-data description of [param value] (type and size) for the replay and overlay.
 static func describe_shape(value: Shape3D) -> Dictionary:
 	if value == null:

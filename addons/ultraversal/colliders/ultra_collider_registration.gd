@@ -12,6 +12,9 @@ var body: CollisionObject3D:
 	get:
 		return _body
 
+## How many times [method update] moved the shapes (for tests and profiling).
+var updates := 0
+
 var _body: CollisionObject3D
 var _colliders: Array[UltraPlayerCollider] = []
 var _owners: PackedInt64Array = PackedInt64Array()
@@ -51,6 +54,7 @@ func update(slots: Dictionary) -> void:
 		return
 	for i in _owners.size():
 		_body.shape_owner_set_transform(_owners[i], _colliders[i].transform_for(slots))
+	updates += 1
 
 
 ## Turns every shape on.

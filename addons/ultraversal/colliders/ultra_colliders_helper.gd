@@ -37,9 +37,11 @@ var _player: UltraPlayer
 
 
 ## Moves the colliders to [param new_slots] (slot → [Transform3D] relative to the body).
+## [br]Only an enabled set moves (its state is active): a disabled one just keeps the slots and
+## is brought up to date when its state enters.
 func update_slots(new_slots: Dictionary) -> void:
 	_slots = new_slots
-	if _registration != null:
+	if _registration != null and _registration.is_enabled():
 		_registration.update(_slots)
 
 

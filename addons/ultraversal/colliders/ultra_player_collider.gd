@@ -91,9 +91,9 @@ func local_transform() -> Transform3D:
 ## The slot's transform relative to the body from [param slots] (slot → [Transform3D]); identity
 ## for [constant Slot.NONE] or a slot missing from [param slots].
 func slot_transform(slots: Dictionary) -> Transform3D:
-	if slot == Slot.NONE or not slots.has(slot):
+	if slot == Slot.NONE:
 		return Transform3D.IDENTITY
-	var value: Variant = slots[slot]
+	var value: Variant = slots.get(slot)
 	return value if value is Transform3D else Transform3D.IDENTITY
 
 

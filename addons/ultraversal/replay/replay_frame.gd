@@ -189,7 +189,21 @@ static func plain(value: Variant) -> Variant:
 			return [q.x, q.y, q.z, q.w]
 		TYPE_TRANSFORM3D:
 			var t := value as Transform3D
-			return plain(t.basis.x) + plain(t.basis.y) + plain(t.basis.z) + plain(t.origin)
+			var b := t.basis
+			return [
+				b.x.x,
+				b.x.y,
+				b.x.z,
+				b.y.x,
+				b.y.y,
+				b.y.z,
+				b.z.x,
+				b.z.y,
+				b.z.z,
+				t.origin.x,
+				t.origin.y,
+				t.origin.z
+			]
 		TYPE_ARRAY:
 			var items: Array = []
 			for item: Variant in value as Array:

@@ -50,6 +50,7 @@ var _latest_poses: Array[Transform3D] = []
 var _server: UltraComponent.StateMachineScript
 var _errors: UltraErrorLog
 var _actions: Array[StringName] = []
+var _shape_descriptions: Dictionary = {}
 
 
 func _ready() -> void:
@@ -167,9 +168,15 @@ func _player_data() -> Dictionary:
 	if body != null:
 		data["velocity"] = UltraReplayFrame.plain(body.velocity)
 		data["on_floor"] = body.is_on_floor()
-	for property: String in ["look_angle", "movement", "body_y_rotation"]:
-		if property in entity:
-			data[property] = UltraReplayFrame.plain(entity.get(property))
+	var player := entity as UltraPlayer
+	if player != null:
+		data["look_angle"] = [player.look_angle.x, player.look_angle.y]
+		data["movement"] = [player.movement.x, player.movement.y]
+		data["body_y_rotation"] = player.body_y_rotation
+	else:
+		for property: String in ["look_angle", "movement", "body_y_rotation"]:
+			if property in entity:
+				data[property] = UltraReplayFrame.plain(entity.get(property))
 	var state: UltraState = null
 	if _server != null and _server.has_entity(entity):
 		state = _server.get_current_state(entity)
@@ -204,24 +211,37 @@ func _player_data() -> Dictionary:
 
 
 ## Every enabled shape of [param body], in global space, as plain data.
-static func _colliders(body: CollisionObject3D) -> Array:
+func _colliders(body: CollisionObject3D) -> Array:
 	var shapes: Array = []
+	var body_transform := body.global_transform
 	for owner_id in body.get_shape_owners():
 		if body.is_shape_owner_disabled(owner_id):
 			continue
-		var where := body.global_transform * body.shape_owner_get_transform(owner_id)
+		var where: Variant = UltraReplayFrame.plain(
+			body_transform * body.shape_owner_get_transform(owner_id)
+		)
 		for i in body.shape_owner_get_shape_count(owner_id):
 			var shape := body.shape_owner_get_shape(owner_id, i)
-			(
-				shapes
-				. append(
-					{
-						"transform": UltraReplayFrame.plain(where),
-						"shape": UltraReplayFrame.plain(UltraCastRecord.describe_shape(shape)),
-					}
-				)
-			)
+			shapes.append({"transform": where, "shape": _describe(shape)})
 	return shapes
+
+
+## [param shape]'s plain description, remembered between frames until the shape changes.
+## Frames share it: a recorded frame's data is read, never modified.
+func _describe(shape: Shape3D) -> Variant:
+	if shape == null:
+		return UltraReplayFrame.plain(UltraCastRecord.describe_shape(shape))
+	var id := shape.get_instance_id()
+	var known: Variant = _shape_descriptions.get(id)
+	if known == null:
+		known = UltraReplayFrame.plain(UltraCastRecord.describe_shape(shape))
+		_shape_descriptions[id] = known
+		shape.changed.connect(_forget_shape.bind(id), CONNECT_ONE_SHOT)
+	return known
+
+
+func _forget_shape(id: int) -> void:
+	_shape_descriptions.erase(id)
 
 
 ## A recorded cast as plain data (its [code]to_plain()[/code] or [code]to_dictionary()[/code]).
