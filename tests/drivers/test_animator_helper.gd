@@ -204,3 +204,90 @@ func test_helper_passes_slope_and_ground_values_to_its_transformers() -> void:
 	await step_physics(1)
 	assert_almost_eq(_channels().core_tilt, -0.3, 1e-6)
 	assert_almost_eq(_channels().core_y_offset, -0.1, 1e-6)
+
+
+#region The remembered layer tree
+## A helper outside any state that writes [param channels] (driven by calling animate()).
+static func _bare_helper(
+	layer: UltraDriverLayerBase, channels: UltraAnimationChannels
+) -> UltraAnimatorHelper:
+	var helper := UltraAnimatorHelper.new()
+	helper.driver_layer = layer
+	helper.channels_provider = func() -> UltraAnimationChannels: return channels
+	return helper
+
+
+static func _constant(value: float) -> UltraFloatFunctionChainDriver:
+	var chain := UltraFloatFunctionChainDriver.new()
+	var constant := UltraFloatConstantFunction.new()
+	constant.value = value
+	chain.functions = [constant] as Array[UltraFloatDriverFunction]
+	return chain
+
+
+func test_the_helper_notices_a_driver_replaced_in_the_preset() -> void:
+	var layer := _layer_with(&"core_tilt", _constant(1.0))
+	var channels := UltraAnimationChannels.new()
+	var helper := _bare_helper(layer, channels)
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 1.0)
+	layer.core_tilt = _constant(2.0)
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 2.0, "the next frame uses the new driver")
+	helper.free()
+
+
+func test_the_helper_notices_an_edit_deep_in_the_tree() -> void:
+	var chain := _constant(1.0)
+	var channels := UltraAnimationChannels.new()
+	var helper := _bare_helper(_layer_with(&"core_tilt", chain), channels)
+	helper.animate(1.0 / 60.0)
+	(chain.functions[0] as UltraFloatConstantFunction).value = 3.0
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 3.0, "a parameter edit reaches the next frame")
+	var stack := UltraDriverLayerSet.new()
+	stack.layers = [_layer_with(&"core_tilt", _constant(4.0))] as Array[UltraDriverLayerBase]
+	helper.driver_layer = stack
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 4.0, "a new layer tree is used at once")
+	stack.layers = (
+		[stack.layers[0], _layer_with(&"core_tilt", _constant(5.0))] as Array[UltraDriverLayerBase]
+	)
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 5.0, "a layer added to the set is found")
+	helper.free()
+
+
+func test_the_helper_notices_a_layer_toggled_or_chosen_in_its_context() -> void:
+	var top := UltraToggleableDriverLayer.new()
+	top.core_tilt = _constant(2.0)
+	var stack := UltraDriverLayerSet.new()
+	stack.layers = [_layer_with(&"core_tilt", _constant(1.0)), top] as Array[UltraDriverLayerBase]
+	var choice := UltraBinaryChoiceDriverLayer.new()
+	choice.layer_a = stack
+	choice.layer_b = _layer_with(&"core_tilt", _constant(7.0))
+	var channels := UltraAnimationChannels.new()
+	var helper := _bare_helper(choice, channels)
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 2.0)
+	helper.set_layer_enabled(top, false)
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 1.0, "toggled through the helper")
+	top.set_enabled(true, helper.context)
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 2.0, "toggled on the layer with the helper's context")
+	choice.select(true, helper.context)
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 7.0, "chosen on the layer with the helper's context")
+	helper.reset_drivers()
+	helper.animate(1.0 / 60.0)
+	assert_eq(channels.core_tilt, 2.0, "a reset forgets the choices")
+	helper.free()
+
+
+func test_the_former_cached_helper_is_the_same_helper() -> void:
+	var helper := UltraCachedAnimatorHelper.new()
+	assert_true(helper is UltraAnimatorHelper)
+	helper.free()
+
+#endregion

@@ -92,3 +92,36 @@ func test_saving_writes_a_file_that_loads_back() -> void:
 	var model := UltraTimelineModel.from_replay(result.replay)
 	assert_eq(model.state_spans[0].label, "Idling")
 	assert_eq(model.state_spans[1].label, "Moving")
+
+
+func test_a_cast_record_plain_data_is_its_dictionary_made_plain() -> void:
+	var ray := UltraCastRecord.ray(
+		"ray", Vector3(1, 2, 3), Vector3(1, -2, 3), true, Vector3(1, 0, 3), Vector3.UP, true
+	)
+	assert_eq(ray.to_plain(), UltraReplayFrame.plain(ray.to_dictionary()))
+	var motion := UltraCastRecord.new()
+	motion.kind = UltraCastRecord.Kind.MOTION
+	motion.id = "motion"
+	var box := BoxShape3D.new()
+	box.size = Vector3(0.5, 1.0, 0.25)
+	motion.shape = box
+	motion.transform = Transform3D(Basis(Vector3.UP, 0.4), Vector3(0, 1, 0))
+	motion.motion = Vector3(0, 0, -2)
+	motion.safe_fraction = 0.25
+	motion.unsafe_fraction = 0.5
+	assert_eq(motion.to_plain(), UltraReplayFrame.plain(motion.to_dictionary()))
+
+
+func test_recorded_colliders_follow_an_edited_shape() -> void:
+	var body := CharacterBody3D.new()
+	var sphere := SphereShape3D.new()
+	sphere.radius = 0.25
+	var owner_id := body.create_shape_owner(body)
+	body.shape_owner_add_shape(owner_id, sphere)
+	level.add_child(body)
+	var first: Array = recorder._colliders(body)
+	assert_eq((first[0] as Dictionary)["shape"]["radius"], 0.25)
+	sphere.radius = 0.5
+	var second: Array = recorder._colliders(body)
+	assert_eq((second[0] as Dictionary)["shape"]["radius"], 0.5, "the description is redone")
+	assert_eq((first[0] as Dictionary)["shape"]["radius"], 0.25, "earlier frames keep theirs")
