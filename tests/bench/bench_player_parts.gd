@@ -4,9 +4,11 @@ extends SceneTree
 ## Prints [code]BENCH player_part_<name> <value> us[/code] lines (and [code]#[/code] notes), each
 ## the mean time of one call of that piece on a running player (the real player scene, running
 ## forward on a wide floor in its Moving state; HUD and meshes removed, as in bench_player.gd).
-## The pieces are called directly, [constant REPEATS] times on each of [constant CROWD] players,
-## between two physics frames; the best of [constant ROUNDS] rounds is printed (the machines are
-## shared and noise only adds time). References measured in the same run:
+## The pieces are called directly, [constant REPEATS] times on each of [constant CROWD] players
+## per batch, between two physics frames; the best batch of [constant BATCHES] in the best of
+## [constant ROUNDS] rounds is printed (the machines are shared and noise only adds time).
+## Every figure includes the harness ([code]reference_harness[/code]: a call of an empty piece
+## and closing the frame's cast list). References measured in the same run:
 ## [br]- [code]reference_empty_move_and_slide[/code]: [method CharacterBody3D.move_and_slide] of
 ## a bare capsule body on the same floor: what the engine's physics costs by itself.
 ## [br]- [code]reference_empty_dispatch[/code]: [method UltraComponent.dispatch] of a state with
@@ -18,7 +20,10 @@ extends SceneTree
 
 const PLAYER := preload("res://scenes/player/player.tscn")
 const CROWD := 8
-const REPEATS := 50
+const REPEATS := 5
+## Each piece is timed in this many batches of [constant REPEATS] calls per player; the best
+## batch counts (a batch is short, so one without interruption from other processes is likely).
+const BATCHES := 12
 const ROUNDS := 3
 const WARMUP_FRAMES := 40
 const SKELETON_FRAMES := 60
@@ -29,6 +34,8 @@ var _server: UltraComponent.StateMachineScript
 var _players: Array[ParkourPlayer] = []
 var _best: Dictionary[String, float] = {}
 var _order: Array[String] = []
+## Player → its UltraCollidersHelpers (every state's).
+var _colliders: Dictionary[ParkourPlayer, Array] = {}
 var _skeleton_usec := 0
 var _skeleton_samples := 0
 
@@ -89,6 +96,7 @@ func _build() -> void:
 		# Connected after the model's own publishing: ends once the slots reached the colliders.
 		player.player_model.skeleton.skeleton_updated.connect(_on_skeleton_updated.bind(marker))
 		_players.append(player)
+		_colliders[player] = player.find_children("*", "UltraCollidersHelper", true, false)
 	Input.action_press(UltraInputActions.MOVE_FORWARD)
 	Input.action_press(UltraInputActions.RUN)
 	for i in WARMUP_FRAMES:
@@ -113,6 +121,7 @@ func _time_parts() -> void:
 	var reference := _reference_body()
 	_keep("reference_empty_move_and_slide", _time_body(reference))
 	reference.free()
+	_keep("reference_harness", _time(_nothing))
 	var empty_state := UltraState.new()
 	_keep("reference_empty_dispatch", _time(_dispatch.bind(empty_state)))
 	empty_state.free()
@@ -142,13 +151,16 @@ func _time_parts() -> void:
 
 ## The mean time of one call of [param piece] (microseconds) over every player.
 func _time(piece: Callable) -> float:
-	var start := Time.get_ticks_usec()
-	for player in _players:
-		for i in REPEATS:
-			piece.call(player)
-			# Like the end of a physics frame: the frame's cast list starts empty again.
-			player.finish_frame_casts()
-	return float(Time.get_ticks_usec() - start) / (REPEATS * _players.size())
+	var best := INF
+	for batch in BATCHES:
+		var start := Time.get_ticks_usec()
+		for player in _players:
+			for i in REPEATS:
+				piece.call(player)
+				# Like the end of a physics frame: the frame's cast list starts empty again.
+				player.finish_frame_casts()
+		best = minf(best, float(Time.get_ticks_usec() - start) / (REPEATS * _players.size()))
+	return best
 
 
 func _keep(part: String, usec: float) -> void:
@@ -157,6 +169,10 @@ func _keep(part: String, usec: float) -> void:
 		_best[part] = usec
 	else:
 		_best[part] = minf(_best[part], usec)
+
+
+func _nothing(_player: ParkourPlayer) -> void:
+	pass
 
 
 func _dispatch(_player: ParkourPlayer, state: UltraState) -> void:
@@ -229,8 +245,8 @@ func _publish_animator_slots(player: ParkourPlayer) -> void:
 
 
 func _update_all_colliders(player: ParkourPlayer) -> void:
-	for helper: Node in player.find_children("*", "UltraCollidersHelper", true, false):
-		(helper as UltraCollidersHelper).update_slots(player.body_slots)
+	for helper: UltraCollidersHelper in _colliders[player]:
+		helper.update_slots(player.body_slots)
 
 
 func _time_recorder(debug: bool) -> float:
@@ -243,12 +259,14 @@ func _time_recorder(debug: bool) -> float:
 		recorder.recording = false
 		player.add_child(recorder)
 		recorders.append(recorder)
-	var start := Time.get_ticks_usec()
-	for recorder in recorders:
-		for i in REPEATS:
-			recorder.record_frame()
-			(recorder.entity as UltraPlayer).finish_frame_casts()
-	var usec := float(Time.get_ticks_usec() - start) / (REPEATS * recorders.size())
+	var usec := INF
+	for batch in BATCHES:
+		var start := Time.get_ticks_usec()
+		for recorder in recorders:
+			for i in REPEATS:
+				recorder.record_frame()
+				(recorder.entity as UltraPlayer).finish_frame_casts()
+		usec = minf(usec, float(Time.get_ticks_usec() - start) / (REPEATS * recorders.size()))
 	for recorder in recorders:
 		recorder.free()
 	return usec
@@ -274,12 +292,15 @@ func _reference_body() -> CharacterBody3D:
 
 func _time_body(body: CharacterBody3D) -> float:
 	var before := body.global_transform
-	var start := Time.get_ticks_usec()
-	for i in REPEATS * _players.size():
-		body.velocity = Vector3(0.0, 0.0, -5.0)
-		body.move_and_slide()
-		body.global_transform = before
-	return float(Time.get_ticks_usec() - start) / (REPEATS * _players.size())
+	var best := INF
+	for batch in BATCHES:
+		var start := Time.get_ticks_usec()
+		for i in REPEATS * _players.size():
+			body.velocity = Vector3(0.0, 0.0, -5.0)
+			body.move_and_slide()
+			body.global_transform = before
+		best = minf(best, float(Time.get_ticks_usec() - start) / (REPEATS * _players.size()))
+	return best
 
 
 func _empty_state() -> UltraState:
