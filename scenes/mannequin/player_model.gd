@@ -197,13 +197,36 @@ func get_slot_global_transform(slot: UltraModelAnimator.Slot) -> Transform3D:
 	return skeleton.global_transform * slot_transforms[slot]
 
 
+## Every published slot's transform relative to [param node] ([code]node.global_transform
+## .affine_inverse() * get_slot_global_transform(slot)[/code]), written into [param into] (cleared
+## first) and returned. Pass the same dictionary every frame to allocate nothing; the
+## player publishes its body slots with it.
+func get_slot_transforms_relative_to(node: Node3D, into: Dictionary = {}) -> Dictionary:
+	into.clear()
+	if skeleton == null:
+		return into
+	var to_node := node.global_transform.affine_inverse() * skeleton.global_transform
+	for slot: int in slot_transforms:
+		into[slot] = to_node * slot_transforms[slot]
+	return into
+
+
 ## Gathers every animator's slots into [member slot_transforms] and emits
 ## [signal slots_updated]. Called on each skeleton update.
 func publish_slots() -> void:
-	for animator in animators():
+	_publish_from(torso)
+	_publish_from(head)
+	_publish_from(left_arm)
+	_publish_from(right_arm)
+	_publish_from(left_leg)
+	_publish_from(right_leg)
+	slots_updated.emit()
+
+
+func _publish_from(animator: UltraModelAnimator) -> void:
+	if animator != null:
 		animator.publish_slots()
 		slot_transforms.merge(animator.slot_transforms, true)
-	slots_updated.emit()
 
 
 ## Whether [param values] (the entity's channels) were driven since the model found them.
@@ -246,6 +269,17 @@ func _channels_source() -> Node:
 func _read_owner_body() -> void:
 	var source := _channels_source()
 	if source == null:
+		return
+	var player := source as UltraPlayer
+	if player != null:
+		# The same as below, typed (the usual owner).
+		var player_yaw := player.body_y_rotation
+		if not is_finite(player_yaw):
+			player_yaw = yaw_of(player.global_transform.basis)
+		if is_finite(player_yaw):
+			body_yaw = player_yaw
+		var player_look := player.look_angle
+		look_angle = Vector2(wrapf(player_look.x - body_yaw, -PI, PI), player_look.y)
 		return
 	var yaw := NAN
 	if &"body_y_rotation" in source:

@@ -206,3 +206,22 @@ func test_channels_no_helper_drove_yet_are_not_applied() -> void:
 	UltraAnimationChannels.for_node(entity).updated.emit()
 	await get_tree().process_frame
 	assert_vector3_near(model.left_arm.target_position, Vector3.ZERO, 1e-6, "applied once driven")
+
+
+func test_slot_transforms_relative_to_a_node_match_the_global_slots() -> void:
+	_build(_pose_layer(), Vector3(2.0, 0.5, -1.0), 0.7)
+	await _run(5)
+	var reused := {}
+	var relative := model.get_slot_transforms_relative_to(entity, reused)
+	assert_true(relative == reused, "written into the dictionary passed in")
+	assert_eq(relative.size(), model.slot_transforms.size())
+	var to_entity := entity.global_transform.affine_inverse()
+	for slot: int in model.slot_transforms:
+		var expected := to_entity * model.get_slot_global_transform(slot as UltraModelAnimator.Slot)
+		var got: Transform3D = relative[slot]
+		assert_vector3_near(got.origin, expected.origin, 1e-5)
+		assert_vector3_near(got.basis.x, expected.basis.x, 1e-5)
+		assert_vector3_near(got.basis.y, expected.basis.y, 1e-5)
+	reused[999] = Transform3D.IDENTITY
+	model.get_slot_transforms_relative_to(entity, reused)
+	assert_false(reused.has(999), "cleared first")

@@ -40,6 +40,10 @@ const PAIR_PREFERENCE: Array[Vector2i] = [
 ## The default steepest floor a cell accepts: 45°.
 const DEFAULT_MAX_FLOOR_ANGLE := PI / 4.0
 
+# Prefix → its 9 ray ids; each cell's offset direction (cell_offset(i, 2.0)).
+static var _ids_by_prefix: Dictionary = {}
+static var _unit_offsets: PackedVector3Array = PackedVector3Array()
+
 ## The 9 casts, by cell index.
 var cells: Array[UltraCastRecord] = []
 ## Which cells are usable floor (hit and not too steep), by cell index.
@@ -148,12 +152,37 @@ static func cast(
 	floor_angle: float = DEFAULT_MAX_FLOOR_ANGLE,
 	id_prefix: String = "floor_matrix"
 ) -> UltraFloorMatrix:
+	# The rays of ray_segments(), without its arrays; the ids are made once per prefix.
+	var ids := _ids_for(id_prefix)
+	if _unit_offsets.is_empty():
+		for i in 9:
+			var grid := Vector3(i % 3 - 1, 0.0, floori(i / 3.0) - 1)
+			_unit_offsets.append(Vector3.ZERO if grid.is_zero_approx() else grid.normalized())
+	var frame := player.body_transform
 	var casts: Array[UltraCastRecord] = []
-	var segments := ray_segments(player.body_transform, stance_width, from_y, to_y)
+	casts.resize(9)
 	for i in 9:
-		var segment := segments[i]
-		casts.append(player.ray_cast(segment[0], segment[1], false, true, "%s/%d" % [id_prefix, i]))
+		var local := _unit_offsets[i] * stance_width * 0.5
+		casts[i] = player.ray_cast(
+			frame * (local + Vector3.UP * from_y),
+			frame * (local + Vector3.UP * to_y),
+			false,
+			true,
+			ids[i]
+		)
 	return choose(casts, floor_angle)
+
+
+## The 9 ray ids [code]"<id_prefix>/<cell>"[/code], formatted once per prefix.
+static func _ids_for(id_prefix: String) -> PackedStringArray:
+	var known: Variant = _ids_by_prefix.get(id_prefix)
+	if known != null:
+		return known
+	var ids := PackedStringArray()
+	for i in 9:
+		ids.append("%s/%d" % [id_prefix, i])
+	_ids_by_prefix[id_prefix] = ids
+	return ids
 
 
 func _to_string() -> String:

@@ -27,7 +27,9 @@ func get_nested() -> Array[UltraDriverResource]:
 
 
 func _drive(current: float, delta: float, context: UltraDriverContext) -> float:
-	var target := get_target(context)
+	# get_target(context), inlined (this runs for every channel every frame).
+	var owner_driver := _target_driver()
+	var target: float = context.data_for(owner_driver).get(&"target", owner_driver.default_target)
 	for function in functions:
 		if function != null:
 			target = function.execute(target, current, delta, context)

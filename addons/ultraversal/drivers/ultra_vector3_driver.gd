@@ -22,7 +22,7 @@ extends UltraDriverResource
 ## The channel's next value, from its [param current] value after [param delta] seconds.
 ## [br][param context] holds this user's runtime values ([code]null[/code]: the driver's own).
 func drive(current: Vector3, delta: float, context: UltraDriverContext = null) -> Vector3:
-	return _drive(current, delta, resolve_context(context))
+	return _drive(current, delta, context if context != null else UltraDriverContext.get_default())
 
 
 ## Sets the target used by this user from now on (until [method UltraDriverResource.reset]).

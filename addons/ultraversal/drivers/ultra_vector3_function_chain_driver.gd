@@ -27,7 +27,9 @@ func get_nested() -> Array[UltraDriverResource]:
 
 
 func _drive(current: Vector3, delta: float, context: UltraDriverContext) -> Vector3:
-	var target := get_target(context)
+	# get_target(context), inlined (this runs for every channel every frame).
+	var owner_driver := _target_driver()
+	var target: Vector3 = context.data_for(owner_driver).get(&"target", owner_driver.default_target)
 	for function in functions:
 		if function != null:
 			target = function.execute(target, current, delta, context)

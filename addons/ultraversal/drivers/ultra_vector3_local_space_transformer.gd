@@ -45,6 +45,23 @@ func get_previous_body_transform(context: UltraDriverContext = null) -> Transfor
 	return previous
 
 
+## [method _transform_input], the inner driver and [method _transform_output] in one pass over
+## this user's values (the same result; this runs for every hand and foot every frame).
+func _drive(current: Vector3, delta: float, context: UltraDriverContext) -> Vector3:
+	if inner == null:
+		return current
+	var data := context.data_for(self)
+	var body: Transform3D = data.get(&"body", Transform3D())
+	var space := body
+	if cancel_out_movement:
+		var previous: Variant = data.get(&"previous_body")
+		if previous != null:
+			space = previous
+	var driven := inner.drive(space.affine_inverse() * current, delta, context)
+	data[&"previous_body"] = body
+	return body * driven
+
+
 func _transform_input(value: Vector3, context: UltraDriverContext) -> Vector3:
 	var data := context.data_for(self)
 	var space: Transform3D = data.get(&"body", Transform3D())

@@ -40,8 +40,10 @@ var has_room := false
 
 ## The first Crouching helper of [param component], or [code]null[/code].
 static func find_on(component: UltraComponent) -> UltraCrouchingHelper:
-	var found := UltraPlayerHelper.helpers_of(component, UltraCrouchingHelper)
-	return null if found.is_empty() else found[0] as UltraCrouchingHelper
+	return (
+		null if component == null else component.find_helper(UltraCrouchingHelper)
+		as UltraCrouchingHelper
+	)
 
 
 ## Keeps the player crouched this frame (the Crouch ability calls it while crouch is held).

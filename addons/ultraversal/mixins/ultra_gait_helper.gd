@@ -50,8 +50,7 @@ static func blend_for_speed(speed: float, walk_top: float, run_top: float) -> fl
 
 ## The first Gait helper of [param component], or [code]null[/code].
 static func find_on(component: UltraComponent) -> UltraGaitHelper:
-	var found := UltraPlayerHelper.helpers_of(component, UltraGaitHelper)
-	return null if found.is_empty() else found[0] as UltraGaitHelper
+	return null if component == null else component.find_helper(UltraGaitHelper) as UltraGaitHelper
 
 
 ## The gait this helper animates: the state's UsesGaitState helper's (a fresh one without it).

@@ -29,12 +29,9 @@ static func report(helper: Node, message: String) -> void:
 
 ## The helpers of [param component] that are (or extend) [param script], in tree order.
 static func helpers_of(component: UltraComponent, script: Script) -> Array[UltraComponentHelper]:
-	var found: Array[UltraComponentHelper] = []
-	if component != null:
-		for helper in component.helpers:
-			if is_instance_of(helper, script):
-				found.append(helper)
-	return found
+	if component == null:
+		return [] as Array[UltraComponentHelper]
+	return component.find_helpers(script)
 
 
 func _get_helper_warnings(candidate_host: UltraComponent) -> PackedStringArray:

@@ -52,8 +52,10 @@ var _started_with := 1.0
 
 ## The first TimeDuration helper of [param component], or [code]null[/code].
 static func find_on(component: UltraComponent) -> UltraTimeDurationHelper:
-	var found := UltraPlayerHelper.helpers_of(component, UltraTimeDurationHelper)
-	return null if found.is_empty() else found[0] as UltraTimeDurationHelper
+	return (
+		null if component == null else component.find_helper(UltraTimeDurationHelper)
+		as UltraTimeDurationHelper
+	)
 
 
 ## Starts the countdown again from [param new_duration] seconds ([member duration] when negative).

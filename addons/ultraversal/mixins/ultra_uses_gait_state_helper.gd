@@ -18,8 +18,10 @@ var gait_state := UltraGaitState.new()
 
 ## The first UsesGaitState helper of [param component], or [code]null[/code].
 static func find_on(component: UltraComponent) -> UltraUsesGaitStateHelper:
-	var found := UltraPlayerHelper.helpers_of(component, UltraUsesGaitStateHelper)
-	return null if found.is_empty() else found[0] as UltraUsesGaitStateHelper
+	return (
+		null if component == null else component.find_helper(UltraUsesGaitStateHelper)
+		as UltraUsesGaitStateHelper
+	)
 
 
 func _pre_enter() -> void:

@@ -94,6 +94,8 @@ var body_slots: Dictionary = {}
 var _frame_casts: Array[UltraCastRecord] = []
 var _last_frame_casts: Array[UltraCastRecord] = []
 var _frame_hooks: FrameHooks
+var _ray_query: PhysicsRayQueryParameters3D
+var _space: PhysicsDirectSpaceState3D
 
 
 ## Runs the player's per-frame chores without asking subclasses to call [code]super()[/code]:
@@ -117,6 +119,12 @@ class FrameHooks:
 func _init() -> void:
 	# An entity before its children enter the tree: they look for it in their _enter_tree.
 	UltraEntity.mark(self)
+
+
+func _notification(what: int) -> void:
+	if what == NOTIFICATION_EXIT_WORLD:
+		# Another world (or none) next time: look the space up again.
+		_space = null
 
 
 func _ready() -> void:
@@ -188,9 +196,17 @@ func ray_cast(
 	id: String = "",
 	mask: int = -1
 ) -> UltraCastRecord:
-	var query := PhysicsRayQueryParameters3D.create(from, to, _mask(mask), [get_rid()])
+	# One query object per player, reused (it excludes the player's own body).
+	if _ray_query == null:
+		_ray_query = PhysicsRayQueryParameters3D.create(from, to, _mask(mask), [get_rid()])
+	var query := _ray_query
+	query.from = from
+	query.to = to
+	query.collision_mask = _mask(mask)
 	query.hit_from_inside = hit_from_inside
-	var result := get_world_3d().direct_space_state.intersect_ray(query)
+	if _space == null:
+		_space = get_world_3d().direct_space_state
+	var result := _space.intersect_ray(query)
 	var record := UltraCastRecord.ray(id, from, to, false, Vector3.ZERO, Vector3.ZERO, hit_intended)
 	if not result.is_empty():
 		record.hit = true

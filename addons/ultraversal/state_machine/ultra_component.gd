@@ -122,6 +122,24 @@ func get_disabled_abilities() -> Array[UltraAbility]:
 	return [] as Array[UltraAbility] if _server == null else _server.get_disabled_abilities(_entity)
 
 
+## The first attached helper whose script is or extends [param script], or [code]null[/code]
+## (no copy of [member helpers] is made: cheap enough to call every frame).
+func find_helper(script: Script) -> UltraComponentHelper:
+	for helper in _helpers:
+		if is_instance_of(helper, script):
+			return helper
+	return null
+
+
+## The attached helpers whose script is or extends [param script], in tree order.
+func find_helpers(script: Script) -> Array[UltraComponentHelper]:
+	var found: Array[UltraComponentHelper] = []
+	for helper in _helpers:
+		if is_instance_of(helper, script):
+			found.append(helper)
+	return found
+
+
 ## Whether this component processes now (the active state, or an enabled ability).
 func is_active() -> bool:
 	return false

@@ -17,4 +17,6 @@ extends UltraFloatDriverFunction
 func execute(
 	target: float, current: float, delta: float, _context: UltraDriverContext = null
 ) -> float:
-	return UltraDamping.damp_angle(current, target, smoothness, delta)
+	# UltraDamping.damp_angle, inlined: lerp_angle(current, target, 1 − 2^(−Δt·λ)).
+	var w := 1.0 if smoothness <= 0.0 else 1.0 - pow(2.0, -delta * smoothness)
+	return lerp_angle(current, target, w)

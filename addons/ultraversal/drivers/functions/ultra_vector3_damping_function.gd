@@ -19,4 +19,6 @@ extends UltraVector3DriverFunction
 func execute(
 	target: Vector3, current: Vector3, delta: float, _context: UltraDriverContext = null
 ) -> Vector3:
-	return UltraDamping.damp_vector3(current, target, smoothness, delta)
+	# UltraDamping.damp_vector3, inlined: lerp(current, target, 1 − 2^(−Δt·λ)).
+	var w := 1.0 if smoothness <= 0.0 else 1.0 - pow(2.0, -delta * smoothness)
+	return current.lerp(target, w)
