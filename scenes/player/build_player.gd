@@ -181,7 +181,7 @@ func _state(
 		_add(state, UltraCollidersHelper.new(), "Colliders") as UltraCollidersHelper
 	)
 	collider_helper.collider_set = load(colliders) as UltraPlayerColliderSet
-	var animator := _add(state, UltraCachedAnimatorHelper.new(), "Animator") as UltraAnimatorHelper
+	var animator := _add(state, UltraAnimatorHelper.new(), "Animator") as UltraAnimatorHelper
 	animator.driver_layer = (
 		load(PRESETS + state_name.to_snake_case() + ".tres") as UltraDriverLayerBase
 	)

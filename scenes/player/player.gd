@@ -35,6 +35,8 @@ extends UltraPlayer
 @export_range(1.0, 60.0, 1.0, "suffix:Hz") var hud_rate := 10.0
 
 var _hud_wait := 0.0
+## Body-relative slot transforms, reused every skeleton update.
+var _body_slots := {}
 
 
 func _ready() -> void:
@@ -73,10 +75,7 @@ func hud_text() -> String:
 
 
 func _publish_slots() -> void:
-	var global := {}
-	for slot: int in player_model.slot_transforms:
-		global[slot] = player_model.get_slot_global_transform(slot as UltraModelAnimator.Slot)
-	set_body_slots(UltraPlayerColliderSet.to_body_space(self, global))
+	set_body_slots(player_model.get_slot_transforms_relative_to(self, _body_slots))
 
 
 func _place_orbit_camera() -> void:

@@ -5,6 +5,8 @@ extends Node3D
 
 const PLAYER := preload("res://scenes/player/player.tscn")
 const GRID := preload("res://scenes/materials/grid.gdshader")
+## Where [method save_replay] writes the replay (F6 writes timestamped files next to it).
+const SAVED_REPLAY := "user://replays/tutorial_09.uvreplay"
 ## Where the obstacles' near faces are, along −Z from the start.
 const EDGE_Z := -1.4
 const HELP := (
@@ -45,6 +47,7 @@ func tour_steps() -> Array[Dictionary]:
 			"picture": "res://tutorials/09_replay_and_debugging/images/refused_live.jpg"
 		},
 		{"hold": ["move_forward"], "frames": 40},
+		{"call": "save_replay"},
 		{"call": "open_replay_at_the_jump"},
 		{"wait": 2},
 		{
@@ -59,6 +62,12 @@ func draw_casts_on() -> void:
 	var overlay := player.get_node("HUD/DebugOverlay") as UltraDebugOverlay
 	overlay.draw_live = true
 	overlay.visible = true
+
+
+## Saves the last 30 s (what F6 does) as [constant SAVED_REPLAY], for the editor's Replay dock.
+func save_replay() -> String:
+	var recorder := player.get_node("ReplayRecorder") as UltraReplayRecorder
+	return recorder.save_replay(SAVED_REPLAY)
 
 
 ## Plays the debug replay back (what F5 does), stops at the frame of the refused vault, shows the
