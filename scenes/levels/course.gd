@@ -1,32 +1,115 @@
 extends Node3D
-## The playable course: the test course with the parkour player on it.
+## The playable course: the test course and the parkour line, with the parkour player on it.
 ##
-## The player starts at the spawn point [member start_spawn] of the course. [method tour_steps]
-## is the scripted input that `make play` runs on a machine without a display (and the course
-## test plays for a minute): a drop, a run, a skid, a crouch, a jump, a turn and a walk into a
-## wall, with README pictures.
+## The player starts at the spawn point [member start_spawn] of the course, or on the parkour
+## line's start marker [member run_start] when it is [constant RUN_START]. The parkour line needs
+## every move in order: roll off the 6 m tower, vault onto the box and over the thin wall
+## ([ParkourLine]), slide under the bar, slide down the ice and the concrete ramp and crawl
+## through the vent (the slide-and-crawl section) to the finish. The run time (from leaving the
+## start or the first input to the finish trigger) shows on the HUD; [code]R[/code]
+## ([constant RESTART_RUN]) puts the player back on the start.
+## [br][method tour_steps] is the scripted input that `make play` runs on a machine without a
+## display (and the course test plays for a minute): a drop, a run, a skid, a crouch, a jump, a
+## turn and a walk into a wall, then the parkour line ([method parkour_run_steps]), with README
+## pictures.
 
-## The course's spawn point the player starts at (see the course's Spawns node).
+## Emitted when the player enters the finish trigger during a run; [param seconds] of run time.
+signal run_finished(seconds: float)
+
+## The spawn name that means the parkour line's start marker.
+const RUN_START := "RunStart"
+## The action that puts the player back on the start marker (registered by the course: R).
+const RESTART_RUN := &"restart_run"
+
+## Where a run is: not on the line, waiting on the start, timed, done.
+enum RunPhase { IDLE, READY, RUNNING, FINISHED }
+
+## The course's spawn point the player starts at (see the course's Spawns node), or
+## [constant RUN_START].
 @export var start_spawn := "Drop3"
 ## The player (the course places it on [member start_spawn]).
 @export var player: ParkourPlayer
 ## The course geometry.
 @export var course: Node3D
 
+@export_group("Parkour line")
+## The start marker of the parkour line (its −Z looks along the line).
+@export var run_start: Marker3D
+## The area around the start marker: the timer starts when the player leaves it.
+@export var start_area: Area3D
+## The finish trigger: entering it stops the timer.
+@export var finish_area: Area3D
+## The HUD label that shows the run time.
+@export var run_label: Label
+
+## The run's time so far (or its final time once finished), seconds of physics time.
+var run_time := 0.0
+## Where the run is.
+var run_phase := RunPhase.IDLE
+
 
 func _ready() -> void:
 	UltraInputActions.ensure_registered()
-	if player != null and course != null and course.has_method(&"spawn_point"):
+	if not InputMap.has_action(RESTART_RUN):
+		InputMap.add_action(RESTART_RUN)
+		var key := InputEventKey.new()
+		key.physical_keycode = KEY_R
+		InputMap.action_add_event(RESTART_RUN, key)
+	if start_area != null:
+		start_area.body_entered.connect(_on_start_entered)
+		start_area.body_exited.connect(_on_start_exited)
+	if finish_area != null:
+		finish_area.body_entered.connect(_on_finish_entered)
+	if player == null:
+		return
+	if start_spawn == RUN_START:
+		place_on_run_start()
+	elif course != null and course.has_method(&"spawn_point"):
 		var at: Vector3 = course.call(&"spawn_point", start_spawn)
 		player.global_position = at
 		player.previous_position = at
+	_show_time()
+
+
+func _physics_process(delta: float) -> void:
+	if player == null:
+		return
+	if Input.is_action_just_pressed(RESTART_RUN):
+		place_on_run_start()
+	elif run_phase == RunPhase.READY and player.movement.length() > 0.0:
+		run_phase = RunPhase.RUNNING
+	if run_phase == RunPhase.RUNNING:
+		run_time += delta
+		_show_time()
+
+
+## Puts the player still on the start marker, looking along the line, and resets the timer.
+func place_on_run_start() -> void:
+	if player == null or run_start == null:
+		return
+	var at := run_start.global_position
+	var yaw := run_start.global_rotation.y
+	player.global_position = at
+	player.previous_position = at
+	player.velocity = Vector3.ZERO
+	player.look_angle = Vector2(yaw, 0.0)
+	player.body_y_rotation = yaw
+	run_time = 0.0
+	run_phase = RunPhase.READY
+	_show_time()
+
+
+## The run time as the HUD shows it, e.g. [code]"Run 0:23.4"[/code].
+static func format_run_time(seconds: float) -> String:
+	var tenths := floori(seconds * 10.0)
+	return "Run %d:%02d.%d" % [tenths / 600, (tenths / 10) % 60, tenths % 10]
 
 
 ## The scripted tour: steps of [code]tools/tour.gd[/code] ([code]wait[/code], [code]hold[/code],
 ## [code]shot[/code] with a README [code]picture[/code]).
 func tour_steps() -> Array[Dictionary]:
 	const IMAGES := "res://scenes/levels/images/"
-	return [
+	var steps: Array[Dictionary] = [
 		{"wait": 30},
 		{"hold": ["toggle_view"], "frames": 1},
 		{"wait": 20},
@@ -51,4 +134,69 @@ func tour_steps() -> Array[Dictionary]:
 		{"hold": ["move_forward", "run"], "frames": 200},
 		{"shot": "wall"},
 		{"wait": 30},
+		{"hold": [String(RESTART_RUN)], "frames": 1},
 	]
+	steps.append_array(parkour_run_steps())
+	return steps
+
+
+## The scripted run of the parkour line from the start marker to the finish (steps of
+## [code]tools/tour.gd[/code]), with a screenshot of each move.
+func parkour_run_steps() -> Array[Dictionary]:
+	const IMAGES := "res://scenes/levels/images/"
+	var steps: Array[Dictionary] = [
+		{"wait": 20},
+		{"hold": ["move_forward"], "frames": 92},
+		{"wait": 58},
+		{"hold": ["roll"], "frames": 1},
+		{"wait": 20},
+		{"shot": "rolling", "picture": IMAGES + "rolling.jpg"},
+		{"wait": 52},
+		{"hold": ["move_forward"], "frames": 50},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 8},
+		{"shot": "vaulting", "picture": IMAGES + "vaulting.jpg"},
+		{"hold": ["move_forward"], "frames": 115},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 90},
+		{"hold": ["move_forward", "run"], "frames": 92},
+		{"hold": ["move_forward", "run", "slide"], "frames": 1},
+		{"hold": ["move_forward", "run"], "frames": 30},
+		{"shot": "sliding", "picture": IMAGES + "sliding.jpg"},
+		{"hold": ["move_forward", "run"], "frames": 40},
+		{"hold": ["look_left"], "frames": 63},
+		{"hold": ["move_left", "run"], "frames": 40},
+		{"wait": 15},
+		{"hold": ["move_forward", "run"], "frames": 150},
+		{"hold": ["look_left"], "frames": 63},
+		{"hold": ["move_forward", "run"], "frames": 50},
+		{"hold": ["move_forward", "run", "slide"], "frames": 1},
+		{"hold": ["move_forward", "run"], "frames": 30},
+		{"shot": "ice", "picture": IMAGES + "sliding_on_ice.jpg"},
+		{"hold": ["move_forward", "run"], "frames": 150},
+	]
+	return steps
+
+
+func _show_time() -> void:
+	if run_label != null:
+		run_label.text = format_run_time(run_time) + (" ✓" if run_phase == RunPhase.FINISHED else "")
+
+
+func _on_start_entered(body: Node3D) -> void:
+	if body == player and run_phase != RunPhase.READY and run_phase != RunPhase.RUNNING:
+		run_time = 0.0
+		run_phase = RunPhase.READY
+		_show_time()
+
+
+func _on_start_exited(body: Node3D) -> void:
+	if body == player and run_phase == RunPhase.READY:
+		run_phase = RunPhase.RUNNING
+
+
+func _on_finish_entered(body: Node3D) -> void:
+	if body == player and run_phase == RunPhase.RUNNING:
+		run_phase = RunPhase.FINISHED
+		_show_time()
+		run_finished.emit(run_time)

@@ -14,13 +14,31 @@ const BOX_Z := -8.0
 ## Where the thin wall's near face is, metres along −Z.
 const WALL_Z := -13.0
 
+## Where the player starts on the tower, metres from the line's origin.
+const START := Vector3(0.0, TOWER_HEIGHT, 0.9)
+
 ## The player (put on the tower when the line is ready).
 @export var player: ParkourPlayer
+## Whether the line is a level of its own, with its floor, sun and player.
+## [br]Off when a course instances it: the course brings those, and the line's own player and
+## sun are freed before they enter the tree.
+@export var standalone := true
+
+
+func _enter_tree() -> void:
+	if standalone:
+		return
+	for child: Node in [player, get_node_or_null(^"Sun")]:
+		if child != null:
+			remove_child(child)
+			child.free()
+	player = null
 
 
 func _ready() -> void:
 	UltraInputActions.ensure_registered()
-	UltraLevelGeometry.flat_floor(self, Vector2(8.0, 30.0), 0.0, Vector2(0.0, -10.0))
+	if standalone:
+		UltraLevelGeometry.flat_floor(self, Vector2(8.0, 30.0), 0.0, Vector2(0.0, -10.0))
 	UltraLevelGeometry.box(
 		self,
 		Vector3(3.0, TOWER_HEIGHT, 3.0),
@@ -33,9 +51,8 @@ func _ready() -> void:
 		self, Vector3(3.0, 1.0, 0.2), Transform3D(Basis.IDENTITY, Vector3(0.0, 0.5, WALL_Z - 0.1))
 	)
 	if player != null:
-		var at := Vector3(0.0, TOWER_HEIGHT, 0.9)
-		player.global_position = at
-		player.previous_position = at
+		player.global_position = to_global(START)
+		player.previous_position = player.global_position
 
 
 ## The scripted run: walk off the tower and roll out of the landing, then vault onto the box,
