@@ -16,13 +16,13 @@ extends Node3D
 ## Emitted when the player enters the finish trigger during a run; [param seconds] of run time.
 signal run_finished(seconds: float)
 
+## Where a run is: not on the line, waiting on the start, timed, done.
+enum RunPhase { IDLE, READY, RUNNING, FINISHED }
+
 ## The spawn name that means the parkour line's start marker.
 const RUN_START := "RunStart"
 ## The action that puts the player back on the start marker (registered by the course: R).
 const RESTART_RUN := &"restart_run"
-
-## Where a run is: not on the line, waiting on the start, timed, done.
-enum RunPhase { IDLE, READY, RUNNING, FINISHED }
 
 ## The course's spawn point the player starts at (see the course's Spawns node), or
 ## [constant RUN_START].
@@ -41,6 +41,8 @@ enum RunPhase { IDLE, READY, RUNNING, FINISHED }
 @export var finish_area: Area3D
 ## The HUD label that shows the run time.
 @export var run_label: Label
+## The slide-and-crawl section (the course adds a kerb at the end of its ice run-out).
+@export var slide_section: Node3D
 
 ## The run's time so far (or its final time once finished), seconds of physics time.
 var run_time := 0.0
@@ -55,6 +57,11 @@ func _ready() -> void:
 		var key := InputEventKey.new()
 		key.physical_keycode = KEY_R
 		InputMap.action_add_event(RESTART_RUN, key)
+	if slide_section != null:
+		# A slide off the ice ramp is far too fast to stop on the flat: a kerb ends it (a ledge
+		# ends a slide in Crouching).
+		var kerb_at := slide_section.to_global(Vector3(4.0, 0.0, -13.5))
+		UltraLevelGeometry.step(self, 0.3, kerb_at, Vector2(2.5, 1.0)).name = "IceKerb"
 	if start_area != null:
 		start_area.body_entered.connect(_on_start_entered)
 		start_area.body_exited.connect(_on_start_exited)
@@ -173,14 +180,35 @@ func parkour_run_steps() -> Array[Dictionary]:
 		{"hold": ["move_forward", "run", "slide"], "frames": 1},
 		{"hold": ["move_forward", "run"], "frames": 30},
 		{"shot": "ice", "picture": IMAGES + "sliding_on_ice.jpg"},
+		{"wait": 40},
+		{"hold": ["look_left"], "frames": 63},
+		{"hold": ["move_left", "run"], "frames": 56},
+		{"wait": 15},
 		{"hold": ["move_forward", "run"], "frames": 150},
+		{"hold": ["look_left"], "frames": 63},
+		{"hold": ["move_forward", "run"], "frames": 50},
+		{"hold": ["move_forward", "run", "slide"], "frames": 1},
+		{"hold": ["move_forward", "run"], "frames": 30},
+		{"shot": "concrete", "picture": IMAGES + "sliding_on_concrete.jpg"},
+		{"wait": 90},
+		{"hold": ["look_left"], "frames": 63},
+		{"hold": ["move_left", "run"], "frames": 56},
+		{"wait": 15},
+		{"hold": ["move_forward", "run"], "frames": 75},
+		{"wait": 30},
+		{"hold": ["move_forward", "crouch"], "frames": 150},
+		{"shot": "crawling", "picture": IMAGES + "crawling.jpg"},
+		{"hold": ["move_forward", "crouch"], "frames": 250},
+		{"hold": ["move_forward"], "frames": 90},
 	]
 	return steps
 
 
 func _show_time() -> void:
 	if run_label != null:
-		run_label.text = format_run_time(run_time) + (" ✓" if run_phase == RunPhase.FINISHED else "")
+		run_label.text = (
+			format_run_time(run_time) + (" ✓" if run_phase == RunPhase.FINISHED else "")
+		)
 
 
 func _on_start_entered(body: Node3D) -> void:

@@ -1,49 +1,59 @@
 extends PlayerStatesTest
-## The whole parkour line of the course, run with its scripted input from the start marker: a
-## roll off the tower, two vaults, a slide under the bar, slides down the ice and the concrete
-## ramp and a crawl through the vent reach the finish trigger within [constant TIME_LIMIT].
+## The course's whole parkour line, run with its scripted input from the start marker: a roll off
+## the tower, two vaults, a slide under the bar, slides down the ice and the concrete ramp and a
+## crawl through the vent reach the finish trigger within [constant TIME_LIMIT] seconds of run
+## time, with no engine error and no NaN in the body or the channels on any frame.
 
 const COURSE := "res://scenes/levels/course.tscn"
-## The run time the scripted run must beat, seconds.
+## The run time the scripted run must beat, seconds (it takes about 36 s).
 const TIME_LIMIT := 45.0
 
 var _finished_in := -1.0
+var _frame := 0
 
 
-func test_the_scripted_run_reaches_the_finish_in_time_with_every_move() -> void:
+func test_the_scripted_run_reaches_the_finish_in_time_through_every_move() -> void:
 	var course := (load(COURSE) as PackedScene).instantiate() as Node3D
 	course.set(&"start_spawn", "RunStart")
 	player = course.get_node("Player") as ParkourPlayer
-	course.connect(&"run_finished", func(seconds: float) -> void: _finished_in = seconds)
+	course.connect(&"run_finished", _on_run_finished)
 	add_node(course)
-	var frame := 0
-	var log_file := FileAccess.open("/tmp/course_run.log", FileAccess.WRITE)
 	for step: Dictionary in course.call(&"parkour_run_steps"):
-		var frames := 0
 		if step.has("wait"):
-			release_all()
-			frames = step["wait"] as int
-		if step.has("hold"):
-			release_all()
-			for action: Variant in step["hold"]:
-				hold(StringName(str(action)))
-			frames = step.get("frames", 1) as int
-		for i in frames:
-			await step_physics(1)
-			frame += 1
-			if frame % 10 == 0:
-				log_file.store_line("  %5d %-16s %s" % [frame, state(), player.global_position])
-			if not player.global_position.is_finite() or not player.velocity.is_finite():
-				assert_true(false, "non-finite body at frame %d" % frame)
+			if not await _run([], step["wait"] as int):
 				return
-		log_file.store_line("%5d %-16s %s %s" % [frame, state(), player.global_position, step])
-		assert_all_finite("frame %d" % frame)
+		if step.has("hold"):
+			if not await _run(step["hold"] as Array, step.get("frames", 1) as int):
+				return
 	release_all()
-	log_file.store_line(str(states))
-	for y: float in [0.3, 1.0, 1.6]:
-		var q := PhysicsRayQueryParameters3D.create(Vector3(-36, y, 9.5), Vector3(-36, y, 0.0), 1)
-		log_file.store_line(str(player.get_world_3d().direct_space_state.intersect_ray(q)))
-	log_file.close()
+	assert_true(went_through(["Falling", "LandingContact", "Rolling"]), "rolled: %s" % [states])
+	assert_false(states.has("LandingHarshly"), "the roll saved the landing")
+	assert_true(went_through(["Vaulting", "Crouching"]), "onto the box: %s" % [states])
+	assert_true(went_through(["Vaulting", "Falling"]), "over the wall: %s" % [states])
+	assert_eq(states.count("Sliding"), 3, "three slides (bar, ice, concrete): %s" % [states])
+	assert_true(went_through(["Crawling", "Moving"]), "crawled out of the vent: %s" % [states])
 	assert_gt(_finished_in, 0.0, "reached the finish (at %s)" % player.global_position)
-	assert_lt(_finished_in, TIME_LIMIT, "within %.0f s" % TIME_LIMIT)
+	assert_lt(
+		_finished_in, TIME_LIMIT, "run time %.1f s within %.0f s" % [_finished_in, TIME_LIMIT]
+	)
 	assert_no_engine_errors()
+
+
+## Holds [param actions] for [param frames] frames; false (and a failure) on a non-finite body.
+func _run(actions: Array, frames: int) -> bool:
+	release_all()
+	for action: Variant in actions:
+		hold(StringName(str(action)))
+	for i in frames:
+		await step_physics(1)
+		_frame += 1
+		if not player.global_position.is_finite() or not player.velocity.is_finite():
+			assert_true(false, "non-finite body at frame %d" % _frame)
+			return false
+	assert_all_finite("frame %d" % _frame)
+	return true
+
+
+func _on_run_finished(seconds: float) -> void:
+	_finished_in = seconds
+	print("course run: finished in %.2f s at frame %d" % [seconds, _frame])
