@@ -30,6 +30,7 @@ func _ready() -> void:
 	player.position = Vector3(-1.5, 0.0, 0.0)
 	player.name = "Player"
 	add_child(player)
+	player.third_person = true  # V toggles back to first person
 	_help.text = HELP
 
 
@@ -74,6 +75,7 @@ func save_replay() -> String:
 ## overlay and the casts, and puts the refusing ray in the Extra Data panel (what hovering does).
 func open_replay_at_the_jump() -> void:
 	var debug_replay := player.get_node("DebugReplay") as UltraDebugReplay
+	(player.get_node("HUD/DebugOverlay") as CanvasItem).visible = false
 	if not debug_replay.start_playback():
 		return
 	var playback := debug_replay.playback
@@ -87,27 +89,34 @@ func open_replay_at_the_jump() -> void:
 	debug_replay.overlay.set_hovered_cast(refusing_cast(playback.get_current_frame()))
 
 
-## The first recorded frame with a failed vault cast (the refusal), or the last frame.
-static func find_refusal(replay: UltraReplay) -> int:
-	for i in replay.frame_count():
-		if not refusing_cast(replay.get_frame(i)).is_empty():
-			return i
-	return maxi(replay.frame_count() - 1, 0)
-
-
-## A failed vault cast of [param frame] (plain cast data), or an empty dictionary.
+## The vault cast of [param frame] that refused it (plain cast data): preferably a hand ray that
+## hit a surface it did not accept (too steep), else any failed vault cast; empty if none.
 static func refusing_cast(frame: UltraReplayFrame) -> Dictionary:
+	var any_failure := {}
 	if frame == null:
-		return {}
+		return any_failure
 	for cast: Variant in frame.player.get("casts", []) as Array:
 		var data := cast as Dictionary
-		if (
-			data != null
-			and str(data.get("id", "")).begins_with("vault/")
-			and data.get("success") == false
-		):
-			return data
-	return {}
+		if data == null or not str(data.get("id", "")).begins_with("vault/"):
+			continue
+		if data.get("success") == false:
+			if data.get("hit") == true:
+				return data
+			if any_failure.is_empty():
+				any_failure = data
+	return any_failure
+
+
+## The first frame where a hand ray hit a surface the vault refused (else any refusal).
+static func find_refusal(replay: UltraReplay) -> int:
+	var fallback := -1
+	for i in replay.frame_count():
+		var cast := refusing_cast(replay.get_frame(i))
+		if cast.get("hit") == true:
+			return i
+		if fallback < 0 and not cast.is_empty():
+			fallback = i
+	return fallback if fallback >= 0 else maxi(replay.frame_count() - 1, 0)
 
 
 func _build_level() -> void:

@@ -27,7 +27,7 @@ func _ready() -> void:
 	process_mode = Node.PROCESS_MODE_ALWAYS
 	mouse_filter = Control.MOUSE_FILTER_IGNORE
 	set_anchors_and_offsets_preset(Control.PRESET_FULL_RECT)
-	_main = _panel(Vector2(8, 8), Vector2(360, 0))
+	_main = _panel(Vector2(8, 48), Vector2(360, 0))
 	_side = _panel(Vector2(-268, 8), Vector2(260, 0), true)
 	if recorder != null:
 		recorder.frame_recorded.connect(_on_live_frame)

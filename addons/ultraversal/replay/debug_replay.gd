@@ -39,6 +39,8 @@ var _layer: CanvasLayer
 var _previous_camera: Camera3D
 var _was_paused := false
 var _errors_line := ""
+var _hidden_entity: Node3D
+var _mouse := Vector2(-1, -1)
 
 
 func _ready() -> void:
@@ -71,6 +73,10 @@ func start_playback(replay: UltraReplay = null) -> bool:
 		recorder.replay.clear()
 	if recorder != null:
 		recorder.recording = false
+		# The frozen live body would stand in the way of its own replay.
+		if recorder.entity != null:
+			_hidden_entity = recorder.entity
+			_hidden_entity.visible = false
 	_was_paused = get_tree().paused
 	get_tree().paused = true
 	_previous_camera = get_viewport().get_camera_3d()
@@ -129,18 +135,27 @@ func stop_playback() -> void:
 	_layer = null
 	if is_instance_valid(_previous_camera):
 		_previous_camera.make_current()
+	if is_instance_valid(_hidden_entity):
+		_hidden_entity.visible = true
+	_hidden_entity = null
 	get_tree().paused = _was_paused
 	if recorder != null:
 		recorder.recording = true
 	playback_ended.emit()
 
 
+func _input(event: InputEvent) -> void:
+	var motion := event as InputEventMouseMotion
+	if motion != null and overlay != null and overlay.visible and playback != null:
+		# Hovering picks the ray under the mouse; the pick stays until the mouse moves again.
+		_mouse = motion.position
+		overlay.set_hovered_cast(
+			UltraFrameDrawer.cast_near(playback.get_current_frame(), replay_camera, _mouse)
+		)
+
+
 func _process(_delta: float) -> void:
 	if overlay != null and overlay.visible and playback != null:
-		var mouse := get_viewport().get_mouse_position()
-		overlay.set_hovered_cast(
-			UltraFrameDrawer.cast_near(playback.get_current_frame(), replay_camera, mouse)
-		)
 		if draw_frames and not playback.playing:
 			UltraFrameDrawer.draw(playback.get_current_frame())
 
