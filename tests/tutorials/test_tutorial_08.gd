@@ -1,0 +1,153 @@
+extends UltraTest
+## Tutorial 08 played headless at 60 Hz: keys 1–4 teleport to the stations, each station's move
+## happens with scripted input (a vault, a roll out of a hard landing, a slide under the bar, a
+## crawl into the vent), and the casts that decided it are drawn.
+
+const SCENE := "res://tutorials/08_parkour/parkour_tutorial.tscn"
+const Tutorial := preload("res://tutorials/08_parkour/parkour_tutorial.gd")
+
+var tutorial: Tutorial
+var player: ParkourPlayer
+## Every state the player entered since the last teleport, in order.
+var states: Array[String] = []
+
+
+func before_each() -> void:
+	super()
+	states.clear()
+	StateMachine.state_switched.connect(_on_switched)
+	tutorial = add_scene(SCENE) as Tutorial
+	player = tutorial.get_node("%Player") as ParkourPlayer
+	await step_physics(5)
+
+
+func after_each() -> void:
+	if StateMachine.state_switched.is_connected(_on_switched):
+		StateMachine.state_switched.disconnect(_on_switched)
+	super()
+
+
+func _state() -> String:
+	var current := StateMachine.get_current_state(player)
+	return "-" if current == null else String(current.name)
+
+
+## Presses the station's key and lets the player settle at its spawn.
+func _go_to(index: int) -> void:
+	await tap(Tutorial.STATION_ACTIONS[index])
+	states.clear()
+	await step_physics(15)
+
+
+func _until_state(state_name: String, max_frames: int) -> bool:
+	return await step_until(func() -> bool: return _state() == state_name, max_frames)
+
+
+func _on_switched(entity: Node, switch: UltraStateSwitch) -> void:
+	if entity == player:
+		states.append(String(switch.to_state.name))
+
+
+func test_the_scene_loads_at_the_vault_station_with_its_signs() -> void:
+	assert_eq(tutorial.station, 0, "starts at the first station")
+	assert_almost_eq(player.global_position.z, 0.0, 0.1, "at the vault lane's start")
+	for info: Dictionary in Tutorial.STATIONS:
+		var sign_name := "%sSign" % info["name"]
+		assert_not_null(tutorial.get_node_or_null(NodePath(sign_name)), sign_name)
+	for action: StringName in Tutorial.STATION_ACTIONS:
+		assert_true(InputMap.has_action(action), "%s is registered" % action)
+	assert_no_engine_errors()
+
+
+func test_number_keys_teleport_to_each_station() -> void:
+	for index: int in [3, 2, 1, 0]:
+		await _go_to(index)
+		assert_eq(tutorial.station, index)
+		var spawn := tutorial.spawn_point(index)
+		assert_lt(
+			(
+				Vector2(player.global_position.x - spawn.x, player.global_position.z - spawn.z)
+				. length()
+			),
+			0.2,
+			"at station %d" % (index + 1)
+		)
+	assert_no_engine_errors()
+
+
+func test_the_vault_station_vaults_and_draws_its_casts() -> void:
+	hold(&"move_forward")
+	var near := await step_until(
+		func() -> bool: return player.global_position.z < Tutorial.VAULT_BOX_Z + 1.4, 150
+	)
+	assert_true(near, "walks up to the box")
+	await tap(&"jump")
+	var vaulted := await _until_state("Vaulting", 40)
+	assert_true(vaulted, "jumps into a vault: %s" % [states])
+	assert_gt(UltraDebugDraw.item_count(), 0, "the casts are drawn")
+	var groups: Array[String] = []
+	for record in tutorial.decision_casts:
+		groups.append(Tutorial.cast_group(record.id))
+	assert_has(groups, "vault/left_hand", "the hand rays decided it")
+	assert_has(groups, "vault/path", "and the path sweep")
+	var crouched := await _until_state("Crouching", 60)
+	assert_true(crouched, "lands crouched on the box: %s" % [states])
+	release_all()
+	assert_no_engine_errors()
+
+
+func test_the_roll_station_rolls_out_of_the_hard_landing() -> void:
+	await _go_to(1)
+	hold(&"move_forward")
+	var fell := await _until_state("Falling", 120)
+	assert_true(fell, "walks off the tower: %s" % [states])
+	release_all()
+	var low := await step_until(func() -> bool: return player.global_position.y < 1.2, 120)
+	assert_true(low, "falls near the floor")
+	await tap(&"roll")
+	var rolled := await _until_state("Rolling", 30)
+	assert_true(rolled, "rolls out of the landing: %s" % [states])
+	assert_false(states.has("LandingHarshly"), "no harsh landing: %s" % [states])
+	assert_gt(UltraDebugDraw.item_count(), 0, "the casts are drawn")
+	assert_no_engine_errors()
+
+
+func test_the_slide_station_slides_under_the_bar() -> void:
+	await _go_to(2)
+	var bar_z := tutorial.spawn_point(2).z - 8.0
+	hold(&"move_forward")
+	hold(&"run")
+	var near := await step_until(func() -> bool: return player.global_position.z < bar_z + 3.0, 240)
+	assert_true(near, "runs up to the bar")
+	await tap(&"slide")
+	assert_eq(_state(), "Sliding", "slide pressed at a run")
+	assert_gt(UltraDebugDraw.item_count(), 0, "the casts are drawn")
+	var passed := await step_until(
+		func() -> bool: return _state() != "Sliding" or player.global_position.z < bar_z - 0.5, 120
+	)
+	assert_true(passed and _state() == "Sliding", "still sliding past the bar (%s)" % [states])
+	release_all()
+	assert_no_engine_errors()
+
+
+func test_the_crawl_station_crawls_into_the_vent() -> void:
+	await _go_to(3)
+	var vent_z := tutorial.spawn_point(3).z - 2.0
+	hold(&"crouch")
+	hold(&"move_forward")
+	var crawling := await _until_state("Crawling", 20)
+	assert_true(crawling, "crouch + forward: Crawling (%s)" % [states])
+	var inside := await step_until(
+		func() -> bool: return player.global_position.z < vent_z - 1.0, 300
+	)
+	assert_true(inside, "crawled into the vent (z %.2f)" % player.global_position.z)
+	assert_eq(_state(), "Crawling", "still crawling under the roof")
+	assert_gt(UltraDebugDraw.item_count(), 0, "the casts are drawn")
+	release_all()
+	assert_no_engine_errors()
+
+
+func test_casts_are_grouped_by_what_made_them() -> void:
+	assert_eq(Tutorial.cast_group("vault/left_hand/2,0"), "vault/left_hand")
+	assert_eq(Tutorial.cast_group("vault/path"), "vault/path")
+	assert_eq(Tutorial.cast_group("rolling/floor"), "rolling/floor")

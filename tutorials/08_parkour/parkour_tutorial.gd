@@ -1,0 +1,320 @@
+extends Node3D
+## Tutorial 08 — parkour moves: one station per move (vault, roll, slide, crawl), each with a
+## sign saying what to press and which casts decide it, and the player's casts drawn live.
+##
+## Every physics frame the player's casts ([method UltraPlayer.get_last_frame_casts], sent by
+## [signal UltraPlayer.frame_casts_finished]) are drawn with [method UltraFrameDrawer.draw_cast]:
+## green when a cast did what it was meant to (hit when a hit was intended, miss otherwise),
+## red when not. When a move starts or ends, the casts of the deciding frame stay drawn for
+## [constant DECISION_SECONDS], so you can look at why it happened. Keys 1–4 teleport to the
+## stations. The vault and roll stations are a small copy of [ParkourLine]; the slide bar and
+## the vent are the course section [code]parkour_slide_crawl.tscn[/code].
+
+## The moves the stations show: a switch into or out of one of them keeps its casts drawn.
+const MOVES: Array[String] = ["Vaulting", "Rolling", "Sliding", "Crawling"]
+## Seconds the casts of a deciding frame stay drawn.
+const DECISION_SECONDS := 2.0
+## The teleport actions (registered by [method ensure_actions] when missing), keys 1–4.
+const STATION_ACTIONS: Array[StringName] = [
+	&"parkour_station_1", &"parkour_station_2", &"parkour_station_3", &"parkour_station_4"
+]
+const STATION_KEYS: Array[Key] = [KEY_1, KEY_2, KEY_3, KEY_4]
+## Where the vault lane runs (x) and the near faces of its box and its thin wall (z).
+const VAULT_X := 0.0
+const VAULT_BOX_Z := -4.0
+const VAULT_WALL_Z := -9.0
+## Where the roll tower stands (x) and how high it is (a harsh landing without a roll).
+const ROLL_X := -5.0
+const TOWER_HEIGHT := 6.0
+## The look pitch after a teleport, radians (a little down, so the rays are in view).
+const LOOK_PITCH := -0.3
+## The stations, in key order: name, the move's state, what to press, which casts decide it,
+## and the rule they follow (the thesis', SPEC §8.11–8.14).
+const STATIONS: Array[Dictionary] = [
+	{
+		"name": "Vault",
+		"move": "Vaulting",
+		"press": "W to run at the box, Space about 1.5 m before it, keep W held",
+		"casts": "vault/left_hand + vault/right_hand ray rows, vault/body sphere, vault/path sweep",
+		"rule":
+		(
+			"While Jumping with forward input, each hand's row of vertical rays finds the"
+			+ " obstacle's near edge (the nearest hit): refused (red) when it starts inside or"
+			+ " the top is steeper than 30°. The sphere at the chest and the sphere swept to the"
+			+ " end must hit nothing. At the end, vaulting/landing sweeps down: ground → Crouching"
+			+ " on the box, room → Falling beyond the wall."
+		),
+	},
+	{
+		"name": "Roll",
+		"move": "Rolling",
+		"press": "W to walk off the tower, Q just before touching down (or crouch + W W)",
+		"casts": "the Falling floor matrix (9 rays), rolling/floor under the roll",
+		"rule":
+		(
+			"Falling's floor rays find the landing; a touch-down faster than the critical speed"
+			+ " would be LandingHarshly, but a roll pressed within 0.3 s turns it into Rolling."
+			+ " While rolling, one ray (rolling/floor) ahead keeps the body on the floor: no hit →"
+			+ " Falling. From a crouch, forward tapped twice within 0.3 s rolls too."
+		),
+	},
+	{
+		"name": "Slide",
+		"move": "Sliding",
+		"press": "W + Shift to run, X to slide under the bar",
+		"casts": "sliding/floor: a row of 5 rays across the motion, every frame",
+		"rule":
+		(
+			"Slide at 3 m/s or faster while Moving. Each frame a row of rays at the next"
+			+ " position looks for the surface: 0 hits → Falling, fewer than 3 → Crouching, the"
+			+ " highest contact above the last position (a ledge) → Crouching; else the body"
+			+ " rides the highest contact and the surface's friction damps (or, downhill, keeps)"
+			+ " the speed."
+		),
+	},
+	{
+		"name": "Crawl",
+		"move": "Crawling",
+		"press": "hold C (crouch) and W into the vent; let go of C after it",
+		"casts": "crawling/<limb> floor rays, crouching/stand_up sweep",
+		"rule":
+		(
+			"Crouch + movement → Crawling. A limb too far from its spot lifts (unless a"
+			+ " neighbour is in the air: deadlocked) and a ray under where it lands finds its"
+			+ " rest; no ground and a deadlocked neighbour → Falling. The stand-up sweep above"
+			+ " the body is red under the vent's roof: no room to stand."
+		),
+	},
+]
+const HELP := """[b]Tutorial 08 — parkour moves[/b]   1–4: go to a station   V: first/third person
+WASD move · Shift run · Space jump · C crouch · X slide · Q roll · mouse (click) look
+Rays: [color=#4dff66]green[/color] = did what was intended, [color=#ff4d4d]red[/color] = did not"""
+
+## The station the player was last sent to (an index into [constant STATIONS]).
+var station := 0
+## The casts of the frame that last started or ended a move (drawn for [constant DECISION_SECONDS]).
+var decision_casts: Array[UltraCastRecord] = []
+
+var _history: Array[String] = []
+
+@onready var _player: ParkourPlayer = %Player
+@onready var _section: Node3D = %SlideCrawlSection
+@onready var _status: RichTextLabel = %Status
+
+
+## Adds the tutorial's actions (and the player's) to the InputMap when the project lacks them.
+static func ensure_actions() -> void:
+	UltraInputActions.ensure_registered()
+	for i in STATION_ACTIONS.size():
+		if not InputMap.has_action(STATION_ACTIONS[i]):
+			InputMap.add_action(STATION_ACTIONS[i])
+			var key := InputEventKey.new()
+			key.physical_keycode = STATION_KEYS[i]
+			InputMap.action_add_event(STATION_ACTIONS[i], key)
+
+
+## Groups a cast id by what made it: [code]vault/left_hand/2,0[/code] →
+## [code]vault/left_hand[/code] (the index of a ray in its array is dropped).
+static func cast_group(id: String) -> String:
+	var last := id.get_file()
+	if id.contains("/") and not last.is_empty() and last[0] >= "0" and last[0] <= "9":
+		return id.get_base_dir()
+	return id
+
+
+func _ready() -> void:
+	ensure_actions()
+	_build_vault_and_roll()
+	_add_signs()
+	_player.third_person = true
+	if _player.hud_label != null:
+		_player.hud_label.hide()  # The status below shows the state and the speed.
+	_player.frame_casts_finished.connect(_on_frame_casts_finished)
+	StateMachine.state_switched.connect(_on_state_switched)
+	teleport(0)
+
+
+func _physics_process(_delta: float) -> void:
+	for i in STATION_ACTIONS.size():
+		if Input.is_action_just_pressed(STATION_ACTIONS[i]):
+			teleport(i)
+
+
+func _process(_delta: float) -> void:
+	_status.text = describe()
+
+
+## Sends the player to station [param index]: standing at its spawn, looking down its lane.
+func teleport(index: int) -> void:
+	station = clampi(index, 0, STATIONS.size() - 1)
+	var at := spawn_point(station)
+	_player.velocity = Vector3.ZERO
+	_player.global_position = at
+	_player.previous_position = at
+	_player.previous_velocity = Vector3.ZERO
+	_player.look_angle = Vector2(0.0, LOOK_PITCH)
+	_player.body_y_rotation = 0.0
+	if StateMachine.get_current_state(_player) != null:
+		StateMachine.switch_state(_player, ParkourDefault, self)
+	decision_casts.clear()
+
+
+## Where station [param index] starts (feet, global).
+func spawn_point(index: int) -> Vector3:
+	match index:
+		0:
+			return Vector3(VAULT_X, 0.0, 0.0)
+		1:
+			return Vector3(ROLL_X, TOWER_HEIGHT, 0.9)
+		2:
+			return _section.call(&"spawn_point", "SlideBar") as Vector3
+		_:
+			return _section.call(&"spawn_point", "Vent") as Vector3
+
+
+## The on-screen text: keys, the station's press and rule, the state, the last switches and
+## this frame's casts by group (how many succeeded).
+func describe() -> String:
+	var info: Dictionary = STATIONS[station]
+	var lines: Array[String] = [HELP, ""]
+	lines.append("[b]%d %s[/b] — %s" % [station + 1, info["name"], info["press"]])
+	lines.append("[i]%s[/i]" % info["rule"])
+	var state := StateMachine.get_current_state(_player)
+	lines.append(
+		(
+			"State: [color=#8eef97][b]%s[/b][/color]   %.1f m/s   last: %s"
+			% [
+				"-" if state == null else String(state.name),
+				_player.velocity_h.length(),
+				" → ".join(_history)
+			]
+		)
+	)
+	lines.append("Casts this frame: " + summarize(_player.get_last_frame_casts()))
+	if not decision_casts.is_empty():
+		lines.append("Deciding frame: " + summarize(decision_casts))
+	return "\n".join(lines)
+
+
+## [param records] by group: [code]vault/left_hand 2/5[/code] (succeeded / made), coloured
+## green when all succeeded, red when none did.
+static func summarize(records: Array[UltraCastRecord]) -> String:
+	var made: Dictionary[String, int] = {}
+	var good: Dictionary[String, int] = {}
+	for record in records:
+		var group := cast_group(record.id)
+		made[group] = made.get(group, 0) + 1
+		good[group] = good.get(group, 0) + (1 if record.success else 0)
+	var parts: Array[String] = []
+	for group: String in made:
+		var colour := "#4dff66" if good[group] == made[group] else "#ffca5f"
+		if good[group] == 0:
+			colour = "#ff4d4d"
+		parts.append("[color=%s]%s %d/%d[/color]" % [colour, group, good[group], made[group]])
+	return "-" if parts.is_empty() else "  ".join(parts)
+
+
+## Draws [param records] with [UltraFrameDrawer] for [param duration] seconds (0: one frame).
+static func draw_casts(records: Array[UltraCastRecord], duration: float = 0.0) -> void:
+	for record in records:
+		UltraFrameDrawer.draw_cast(record.to_dictionary(), duration)
+
+
+func _on_frame_casts_finished(records: Array[UltraCastRecord]) -> void:
+	draw_casts(records)
+
+
+func _on_state_switched(entity: Node, switch: UltraStateSwitch) -> void:
+	if entity != _player:
+		return
+	var to := String(switch.to_state.name)
+	var from := "" if switch.from_state == null else String(switch.from_state.name)
+	_history.append(to)
+	if _history.size() > 5:
+		_history.pop_front()
+	if MOVES.has(to) or MOVES.has(from):
+		# The switch is applied before the player closes the frame's cast list: these are the
+		# casts that decided it.
+		decision_casts = _player.get_frame_casts()
+		if decision_casts.is_empty():
+			# A state that casts nothing (LandingContact) decided on the frame before's casts.
+			decision_casts = _player.get_last_frame_casts()
+		draw_casts(decision_casts, DECISION_SECONDS)
+
+
+## The vault lane (a waist-high deep box, then a thin wall) and the roll tower: a small copy of
+## [ParkourLine], side by side.
+func _build_vault_and_roll() -> void:
+	var geometry := Node3D.new()
+	geometry.name = "Geometry"
+	add_child(geometry)
+	UltraLevelGeometry.flat_floor(geometry, Vector2(34.0, 36.0), 0.0, Vector2(7.0, -6.0))
+	UltraLevelGeometry.box(
+		geometry,
+		Vector3(3.0, 1.0, 1.5),
+		Transform3D(Basis.IDENTITY, Vector3(VAULT_X, 0.5, VAULT_BOX_Z - 0.75)),
+		Color(0.55, 0.5, 0.42),
+		"VaultBox"
+	)
+	UltraLevelGeometry.box(
+		geometry,
+		Vector3(3.0, 1.0, 0.2),
+		Transform3D(Basis.IDENTITY, Vector3(VAULT_X, 0.5, VAULT_WALL_Z - 0.1)),
+		Color(0.55, 0.5, 0.42),
+		"VaultWall"
+	)
+	UltraLevelGeometry.box(
+		geometry,
+		Vector3(3.0, TOWER_HEIGHT, 3.0),
+		Transform3D(Basis.IDENTITY, Vector3(ROLL_X, TOWER_HEIGHT * 0.5, 0.0)),
+		Color(0.45, 0.47, 0.55),
+		"RollTower"
+	)
+
+
+func _add_signs() -> void:
+	for i in STATIONS.size():
+		var info: Dictionary = STATIONS[i]
+		var label := Label3D.new()
+		label.name = "%sSign" % info["name"]
+		label.text = "%d  %s\n%s\ncasts: %s" % [i + 1, info["name"], info["press"], info["casts"]]
+		label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
+		label.pixel_size = 0.006
+		label.font_size = 40
+		label.outline_size = 10
+		label.width = 900.0
+		label.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
+		label.position = spawn_point(i) + Vector3(1.6, 2.3, -1.0)
+		add_child(label)
+
+
+## The scripted input [code]make shots[/code] runs: each station in turn, a picture of each move
+## with its casts. Steps of [code]tools/tour.gd[/code].
+func tour_steps() -> Array[Dictionary]:
+	return [
+		{"wait": 20},
+		{"hold": ["move_forward"], "frames": 97},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 14},
+		{"shot": "vault", "picture": "res://tutorials/08_parkour/images/vault.jpg"},
+		{"hold": ["move_forward"], "frames": 40},
+		{"hold": ["parkour_station_2"], "frames": 1},
+		{"wait": 20},
+		{"hold": ["move_forward"], "frames": 92},
+		{"wait": 58},
+		{"hold": ["roll"], "frames": 1},
+		{"wait": 10},
+		{"shot": "roll", "picture": "res://tutorials/08_parkour/images/roll.jpg"},
+		{"wait": 60},
+		{"hold": ["parkour_station_3"], "frames": 1},
+		{"wait": 20},
+		{"hold": ["move_forward", "run"], "frames": 70},
+		{"hold": ["move_forward", "run", "slide"], "frames": 1},
+		{"hold": ["move_forward", "run"], "frames": 20},
+		{"shot": "slide", "picture": "res://tutorials/08_parkour/images/slide.jpg"},
+		{"wait": 60},
+		{"hold": ["parkour_station_4"], "frames": 1},
+		{"wait": 20},
+		{"hold": ["crouch", "move_forward"], "frames": 150},
+		{"shot": "crawl", "picture": "res://tutorials/08_parkour/images/crawl.jpg"},
+	]
