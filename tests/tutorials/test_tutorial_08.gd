@@ -56,6 +56,7 @@ func test_the_scene_loads_at_the_vault_station_with_its_signs() -> void:
 		assert_not_null(tutorial.get_node_or_null(NodePath(sign_name)), sign_name)
 	for action: StringName in Tutorial.STATION_ACTIONS:
 		assert_true(InputMap.has_action(action), "%s is registered" % action)
+	assert_eq(reported_errors, [] as Array[String], "no StateMachine errors")
 	assert_no_engine_errors()
 
 
@@ -72,6 +73,7 @@ func test_number_keys_teleport_to_each_station() -> void:
 			0.2,
 			"at station %d" % (index + 1)
 		)
+	assert_eq(reported_errors, [] as Array[String], "no StateMachine errors")
 	assert_no_engine_errors()
 
 

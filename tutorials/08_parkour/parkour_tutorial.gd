@@ -154,7 +154,8 @@ func teleport(index: int) -> void:
 	_player.previous_velocity = Vector3.ZERO
 	_player.look_angle = Vector2(0.0, LOOK_PITCH)
 	_player.body_y_rotation = 0.0
-	if StateMachine.get_current_state(_player) != null:
+	var current := StateMachine.get_current_state(_player)
+	if current != null and not current is ParkourDefault:
 		StateMachine.switch_state(_player, ParkourDefault, self)
 	decision_casts.clear()
 
@@ -279,12 +280,13 @@ func _add_signs() -> void:
 		label.name = "%sSign" % info["name"]
 		label.text = "%d  %s\n%s\ncasts: %s" % [i + 1, info["name"], info["press"], info["casts"]]
 		label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
-		label.pixel_size = 0.006
-		label.font_size = 40
-		label.outline_size = 10
-		label.width = 900.0
+		label.pixel_size = 0.004
+		label.font_size = 32
+		label.outline_size = 8
+		label.width = 600.0
 		label.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
-		label.position = spawn_point(i) + Vector3(1.6, 2.3, -1.0)
+		# Beside the lane, a few metres ahead: readable from the start, out of the camera's way.
+		label.position = spawn_point(i) + Vector3(2.3, 1.6, -2.5)
 		add_child(label)
 
 
