@@ -94,10 +94,13 @@ func _remove_preview() -> void:
 ## Opens a scene and a replay, shows the dock at a frame, saves a picture of the editor and quits
 ## (ULTRAVERSAL_EDITOR_SHOT=<png>, _SCENE=<res path>, _REPLAY=<file>, _FRAME=<index>).
 func _take_editor_shot(path: String) -> void:
+	for i in 60:
+		await get_tree().process_frame
+	# After the editor restored its last session, which may switch to another scene tab.
 	var scene := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_SCENE")
 	if not scene.is_empty():
 		EditorInterface.open_scene_from_path(scene)
-	for i in 60:
+	for i in 30:
 		await get_tree().process_frame
 	var replay := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_REPLAY")
 	if not replay.is_empty():
