@@ -1,11 +1,11 @@
 extends PlayerStatesTest
 ## The playable course for about a minute: its scripted tour, then a scripted wander (runs,
 ## jumps, crouches, turns), with no engine error and no NaN in the body, the channels or a bone.
-## [br]The runner's per-test timeout (60 s) counts game time, so each run stops at
-## [constant FRAMES] frames (57 s) including the set-up; a second run wanders from the rubble.
+## [br]Each run lasts [constant FRAMES] frames (60 s of game time; the runner's per-test
+## timeout, which counts game time, is 120 s); a second run wanders from the rubble.
 
 const COURSE := "res://scenes/levels/course.tscn"
-const FRAMES := 3420
+const FRAMES := 3600
 
 var _bad_bones := 0
 var _frames := 0
