@@ -57,6 +57,13 @@ func _build() -> ParkourPlayer:
 	_root.collision_layer = 2
 	_root.collision_mask = 1
 	_root.motion_mode = CharacterBody3D.MOTION_MODE_FLOATING
+	# The real shapes come from the states' collider sets at run time; this disabled capsule only
+	# shows the standing size in the editor (and answers the body's "no shape" warning).
+	var outline := _add(_root, CollisionShape3D.new(), "EditorOutline") as CollisionShape3D
+	var standing := (load(STANDING) as UltraPlayerColliderSet).colliders[0]
+	outline.shape = standing.shape
+	outline.position = standing.offset
+	outline.disabled = true
 	var stepping_data := ParkourSteppingData.new()
 	stepping_data.resource_local_to_scene = true
 
