@@ -11,15 +11,23 @@ extends RefCounted
 ## var near := UltraFrameDrawer.cast_near(frame, camera, mouse_position)   # hovered ray
 ## [/codeblock]
 
-## Colours of the drawn items.
+## The player's position.
 const POSITION_COLOR := Color(1, 1, 1)
+## Its movement direction (horizontal velocity).
 const DIRECTION_COLOR := Color(0.3, 0.6, 1)
+## Its movement input, relative to the look.
 const INPUT_COLOR := Color(1, 0.85, 0.2)
+## The limb targets.
 const TARGET_COLOR := Color(1, 0.5, 0.1)
+## A cast that did what it was meant to (hit when a hit was intended, else missed).
 const SUCCESS_COLOR := Color(0.3, 1, 0.4)
+## A cast that did not.
 const FAILURE_COLOR := Color(1, 0.3, 0.3)
+## A ray's origin.
 const ORIGIN_COLOR := Color(0.8, 0.8, 1)
+## The body's enabled colliders.
 const COLLIDER_COLOR := Color(0.4, 0.9, 1, 0.8)
+## The state's extra shapes.
 const EXTRA_COLOR := Color(0.9, 0.5, 1)
 
 

@@ -12,23 +12,41 @@ extends RefCounted
 ## [/codeblock]
 
 #region Action names
+## Move forward (W, ↑, left stick up).
 const MOVE_FORWARD := &"move_forward"
+## Move back (S, ↓, left stick down).
 const MOVE_BACK := &"move_back"
+## Move left (A, ←, left stick left).
 const MOVE_LEFT := &"move_left"
+## Move right (D, →, left stick right).
 const MOVE_RIGHT := &"move_right"
+## Look left (right stick; the mouse is read directly).
 const LOOK_LEFT := &"look_left"
+## Look right (right stick).
 const LOOK_RIGHT := &"look_right"
+## Look up (right stick).
 const LOOK_UP := &"look_up"
+## Look down (right stick).
 const LOOK_DOWN := &"look_down"
+## Jump (Space, A).
 const JUMP := &"jump"
+## Crouch while held (Ctrl, C, B).
 const CROUCH := &"crouch"
+## Run while held (Shift, L3).
 const RUN := &"run"
+## Slide when running (X, X button).
 const SLIDE := &"slide"
+## Roll: land into a roll (Q, Y).
 const ROLL := &"roll"
+## First ↔ third person (V, Back).
 const TOGGLE_VIEW := &"toggle_view"
+## Play the debug replay back / return (F5).
 const DEBUG_REPLAY := &"debug_replay"
+## Save the debug replay (F6).
 const DEBUG_REPLAY_SAVE := &"debug_replay_save"
+## Show or hide the debug overlay (F3).
 const DEBUG_OVERLAY := &"debug_overlay"
+## Draw the frame's casts (F4).
 const DEBUG_DRAW := &"debug_draw"
 #endregion
 

@@ -27,8 +27,9 @@ enum Mode { ORBIT, FREE_FLIGHT, POV }
 ## FreeFlight speed, in m/s (Shift: ×4).
 @export var flight_speed := 4.0
 
-## Orbit yaw and pitch, in radians.
+## Orbit yaw, in radians.
 var orbit_yaw := 0.6
+## Orbit pitch, in radians (negative: from above).
 var orbit_pitch := -0.35
 
 var _flight_yaw := 0.0

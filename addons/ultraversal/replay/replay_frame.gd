@@ -11,8 +11,9 @@ extends RefCounted
 ## 32-bit floats as Godot keeps them: positions come back exactly, rotations within float
 ## rounding of the basis ↔ quaternion conversion ([constant ROTATION_TOLERANCE_DEGREES]).
 
-## Part flags of the encoded frame.
+## Part flag of the encoded frame: model data follows.
 const HAS_MODEL := 1
+## Part flag of the encoded frame: debug data follows.
 const HAS_DEBUG := 2
 ## Largest bone count a frame may declare.
 const MAX_BONES := 1024
