@@ -21,30 +21,30 @@ enum Kind {
 }
 
 ## A name for debugging and the replay (for example [code]"floor_matrix/4"[/code]).
-var id := ""
+var id: String
 ## The kind of query.
-var kind := Kind.RAY
+var kind: Kind
 ## Ray: where it starts (global).
-var from := Vector3.ZERO
+var from: Vector3
 ## Ray: where it ends (global).
-var to := Vector3.ZERO
+var to: Vector3
 ## Shape and motion casts: the shape's global transform (at the start of the motion).
-var transform := Transform3D.IDENTITY
+var transform: Transform3D
 ## Shape and motion casts: the shape.
 var shape: Shape3D
 ## Motion casts: the global motion vector.
-var motion := Vector3.ZERO
+var motion: Vector3
 ## Whether the query found something.
-var hit := false
+var hit: bool
 ## Whether the caller wanted it to find something (decides [member success]).
 var hit_intended := true
 ## Ray: whether the hit is the ray starting inside a solid (only with hit-from-inside rays;
 ## then [member point] is [member from] and [member normal] is zero).
-var inside := false
+var inside: bool
 ## Where it hit (global); zero when it missed. Motion casts: the contact at the stop.
-var point := Vector3.ZERO
+var point: Vector3
 ## The surface normal at [member point]; zero when it missed (or when [member inside]).
-var normal := Vector3.ZERO
+var normal: Vector3
 ## The object hit ([code]null[/code] when it missed).
 var collider: Object
 ## Motion casts: the fraction of [member motion] that is free (1 when nothing is in the way).
@@ -52,7 +52,7 @@ var safe_fraction := 1.0
 ## Motion casts: the fraction at which the shape first touches (1 when nothing is in the way).
 var unsafe_fraction := 1.0
 ## The physics frame ([method Engine.get_physics_frames]) of the query.
-var physics_frame := 0
+var physics_frame: int
 
 ## Whether the cast got what it wanted: hit when a hit was intended, a miss otherwise.
 var success: bool:

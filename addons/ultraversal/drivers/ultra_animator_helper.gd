@@ -67,6 +67,8 @@ var _pieces_valid := false
 # Each channel's driver, by channel (null where the channel is of the other type).
 var _float_drivers: Array[UltraFloatDriver] = []
 var _vector_drivers: Array[UltraVector3Driver] = []
+# Each channel's target driver's values in the context (null without a driver).
+var _target_data: Array = []
 var _drivers_valid := false
 # The context's choice version the drivers were looked up at.
 var _drivers_choices := -1
@@ -152,18 +154,22 @@ func get_driver(channel: UltraAnimationChannels.Channel) -> UltraDriverResource:
 ## Sets the target of [param channel]'s driver for this helper ([code]default_target[/code] from
 ## code): a float, or a [Vector3] for the position channels.
 func set_target(channel: UltraAnimationChannels.Channel, value: Variant) -> void:
-	if driver_layer == null:
+	if not (_drivers_valid and _pieces_valid and _drivers_choices == context.choice_version):
+		if driver_layer == null:
+			return
+		_ensure_drivers()
+	# The target driver's values in the context, remembered with the drivers (see _ensure_drivers).
+	var data: Variant = _target_data[channel]
+	if data == null:
 		return
-	_ensure_drivers()
+	var values: Dictionary = data
 	if value is Vector3:
-		var vector_driver := _vector_drivers[channel]
-		if vector_driver != null:
-			vector_driver.set_target(value as Vector3, context)
+		if _vector_drivers[channel] != null:
+			values[&"target"] = value
 	elif value is float or value is int:
-		var float_driver := _float_drivers[channel]
-		if float_driver != null:
+		if _float_drivers[channel] != null:
 			var number: float = value
-			float_driver.set_target(number, context)
+			values[&"target"] = number
 
 
 ## The pieces of the layer tree whose script is or extends [param type].
@@ -272,10 +278,21 @@ func _ensure_drivers() -> void:
 		return
 	_float_drivers.resize(UltraAnimationChannels.NAMES.size())
 	_vector_drivers.resize(UltraAnimationChannels.NAMES.size())
+	_target_data.resize(UltraAnimationChannels.NAMES.size())
 	for channel: UltraAnimationChannels.Channel in UltraAnimationChannels.Channel.values():
 		var driver := driver_layer.get_channel_driver(channel, context)
-		_float_drivers[channel] = driver as UltraFloatDriver
-		_vector_drivers[channel] = driver as UltraVector3Driver
+		var float_driver := driver as UltraFloatDriver
+		var vector_driver := driver as UltraVector3Driver
+		_float_drivers[channel] = float_driver
+		_vector_drivers[channel] = vector_driver
+		# What set_target writes: the values of the driver that owns the target. They stay the
+		# same dictionary until the context forgets a piece, which bumps its choice version.
+		if float_driver != null:
+			_target_data[channel] = context.data_for(float_driver._target_driver())
+		elif vector_driver != null:
+			_target_data[channel] = context.data_for(vector_driver._target_driver())
+		else:
+			_target_data[channel] = null
 	_drivers_valid = true
 	_drivers_choices = context.choice_version
 
@@ -301,26 +318,27 @@ func _on_piece_changed() -> void:
 	_drivers_valid = false
 
 
-## Drives every channel once, with typed reads and writes (the drivers are remembered).
+## Drives every channel once, with typed reads and writes (the drivers are remembered; the
+## context is never null here, so the drivers' own [code]_drive[/code] is called directly).
 func _drive_channels(c: UltraAnimationChannels, delta: float) -> void:
 	var f := _float_drivers
 	var v := _vector_drivers
 	var ctx := context
-	c.core_x_offset = f[0].drive(c.core_x_offset, delta, ctx)
-	c.core_y_offset = f[1].drive(c.core_y_offset, delta, ctx)
-	c.core_z_offset = f[2].drive(c.core_z_offset, delta, ctx)
-	c.core_tilt = f[3].drive(c.core_tilt, delta, ctx)
-	c.core_lean = f[4].drive(c.core_lean, delta, ctx)
-	c.spine_twist = f[5].drive(c.spine_twist, delta, ctx)
-	c.spine_curl = f[6].drive(c.spine_curl, delta, ctx)
-	c.left_foot_position = v[7].drive(c.left_foot_position, delta, ctx)
-	c.right_foot_position = v[8].drive(c.right_foot_position, delta, ctx)
-	c.left_knee_y_rotation = f[9].drive(c.left_knee_y_rotation, delta, ctx)
-	c.right_knee_y_rotation = f[10].drive(c.right_knee_y_rotation, delta, ctx)
-	c.left_hand_position = v[11].drive(c.left_hand_position, delta, ctx)
-	c.right_hand_position = v[12].drive(c.right_hand_position, delta, ctx)
-	c.left_elbow_y_rotation = f[13].drive(c.left_elbow_y_rotation, delta, ctx)
-	c.right_elbow_y_rotation = f[14].drive(c.right_elbow_y_rotation, delta, ctx)
+	c.core_x_offset = f[0]._drive(c.core_x_offset, delta, ctx)
+	c.core_y_offset = f[1]._drive(c.core_y_offset, delta, ctx)
+	c.core_z_offset = f[2]._drive(c.core_z_offset, delta, ctx)
+	c.core_tilt = f[3]._drive(c.core_tilt, delta, ctx)
+	c.core_lean = f[4]._drive(c.core_lean, delta, ctx)
+	c.spine_twist = f[5]._drive(c.spine_twist, delta, ctx)
+	c.spine_curl = f[6]._drive(c.spine_curl, delta, ctx)
+	c.left_foot_position = v[7]._drive(c.left_foot_position, delta, ctx)
+	c.right_foot_position = v[8]._drive(c.right_foot_position, delta, ctx)
+	c.left_knee_y_rotation = f[9]._drive(c.left_knee_y_rotation, delta, ctx)
+	c.right_knee_y_rotation = f[10]._drive(c.right_knee_y_rotation, delta, ctx)
+	c.left_hand_position = v[11]._drive(c.left_hand_position, delta, ctx)
+	c.right_hand_position = v[12]._drive(c.right_hand_position, delta, ctx)
+	c.left_elbow_y_rotation = f[13]._drive(c.left_elbow_y_rotation, delta, ctx)
+	c.right_elbow_y_rotation = f[14]._drive(c.right_elbow_y_rotation, delta, ctx)
 
 
 func _exit_tree() -> void:

@@ -196,25 +196,36 @@ func ray_cast(
 	id: String = "",
 	mask: int = -1
 ) -> UltraCastRecord:
-	# One query object per player, reused (it excludes the player's own body).
-	if _ray_query == null:
-		_ray_query = PhysicsRayQueryParameters3D.create(from, to, _mask(mask), [get_rid()])
+	# One query object per player, reused (it excludes the player's own body). This runs for
+	# every ray of every frame, so the record is filled in here rather than through
+	# UltraCastRecord.ray().
 	var query := _ray_query
+	if query == null:
+		query = PhysicsRayQueryParameters3D.create(from, to, solid_ground_mask, [get_rid()])
+		_ray_query = query
 	query.from = from
 	query.to = to
-	query.collision_mask = _mask(mask)
+	query.collision_mask = solid_ground_mask if mask < 0 else mask
 	query.hit_from_inside = hit_from_inside
 	if _space == null:
 		_space = get_world_3d().direct_space_state
 	var result := _space.intersect_ray(query)
-	var record := UltraCastRecord.ray(id, from, to, false, Vector3.ZERO, Vector3.ZERO, hit_intended)
+	var record := UltraCastRecord.new()
+	record.id = id
+	record.from = from
+	record.to = to
+	record.hit_intended = hit_intended
+	record.physics_frame = Engine.get_physics_frames()
 	if not result.is_empty():
 		record.hit = true
 		record.point = result["position"]
 		record.normal = result["normal"]
 		record.collider = result["collider"]
 		record.inside = hit_from_inside and record.normal.is_zero_approx()
-	_record(record)
+	if record_casts:
+		_frame_casts.append(record)
+		if cast_recorded.has_connections():
+			cast_recorded.emit(record)
 	return record
 
 
@@ -328,14 +339,16 @@ func get_last_frame_casts() -> Array[UltraCastRecord]:
 func finish_frame_casts() -> void:
 	_last_frame_casts = _frame_casts
 	_frame_casts = []
-	frame_casts_finished.emit(_last_frame_casts)
+	if frame_casts_finished.has_connections():
+		frame_casts_finished.emit(_last_frame_casts)
 
 
 func _record(record: UltraCastRecord) -> void:
 	if not record_casts:
 		return
 	_frame_casts.append(record)
-	cast_recorded.emit(record)
+	if cast_recorded.has_connections():
+		cast_recorded.emit(record)
 
 
 func _mask(mask: int) -> int:

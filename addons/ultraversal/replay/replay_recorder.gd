@@ -53,6 +53,10 @@ var _server: UltraComponent.StateMachineScript
 var _errors: UltraErrorLog
 var _actions: Array[StringName] = []
 var _shape_descriptions: Dictionary = {}
+var _abilities: Array = []
+var _abilities_valid := false
+var _last_switch: UltraStateSwitch
+var _last_initiator := ""
 
 
 func _ready() -> void:
@@ -60,6 +64,9 @@ func _ready() -> void:
 	replay.capacity = capacity
 	replay.frame_rate = Engine.physics_ticks_per_second
 	_server = get_node_or_null(^"/root/StateMachine") as UltraComponent.StateMachineScript
+	if _server != null:
+		_server.ability_enabled.connect(_on_abilities_changed)
+		_server.ability_disabled.connect(_on_abilities_changed)
 	_errors = UltraErrorLog.install()
 	for action in InputMap.get_actions():
 		if not String(action).begins_with("ui_"):
@@ -175,10 +182,14 @@ func save_replay(path: String = "") -> String:
 
 
 func _player_data() -> Dictionary:
-	var data := {"position": UltraReplayFrame.plain(entity.global_position)}
+	# Runs every physics frame: vectors become arrays directly (UltraReplayFrame.plain() is the
+	# general converter), and the ability names are rebuilt only when the abilities change.
+	var at := entity.global_position
+	var data := {"position": [at.x, at.y, at.z]}
 	var body := entity as CharacterBody3D
 	if body != null:
-		data["velocity"] = UltraReplayFrame.plain(body.velocity)
+		var velocity := body.velocity
+		data["velocity"] = [velocity.x, velocity.y, velocity.z]
 		data["on_floor"] = body.is_on_floor()
 	var player := entity as UltraPlayer
 	if player != null:
@@ -193,15 +204,22 @@ func _player_data() -> Dictionary:
 	if _server != null and _server.has_entity(entity):
 		state = _server.get_current_state(entity)
 		data[UltraTimelineModel.STATE_KEY] = "" if state == null else String(state.name)
-		var abilities: Array[String] = []
-		for ability in _server.get_enabled_abilities(entity):
-			abilities.append(String(ability.name))
-		data[UltraTimelineModel.ABILITIES_KEY] = abilities
+		data[UltraTimelineModel.ABILITIES_KEY] = _ability_names()
 		var last := _server.get_last_switch(entity)
-		data["switch_initiator"] = "" if last == null else last.initiator_name()
+		if last != _last_switch:
+			_last_switch = last
+			_last_initiator = "" if last == null else last.initiator_name()
+		data["switch_initiator"] = _last_initiator
 		if state != null and state.has_method("get_debug_text"):
-			data["state_text"] = UltraReplayFrame.plain(state.call("get_debug_text"))
-	if entity.has_method("get_frame_casts"):
+			# Lines of text are plain already (a fresh array every call).
+			var lines: Variant = state.call("get_debug_text")
+			data["state_text"] = lines if lines is Array[String] else UltraReplayFrame.plain(lines)
+	if player != null:
+		var casts: Array = []
+		for cast in player.get_frame_casts():
+			casts.append(cast.to_plain())
+		data["casts"] = casts
+	elif entity.has_method("get_frame_casts"):
 		var casts: Array = []
 		for cast: Variant in entity.call("get_frame_casts") as Array:
 			casts.append(_plain_of(cast))
@@ -210,16 +228,38 @@ func _player_data() -> Dictionary:
 		data["extra_shapes"] = UltraReplayFrame.plain(state.call("get_debug_shapes"))
 	var channels := _channels()
 	if channels != null:
+		var left_hand := channels.left_hand_position
+		var right_hand := channels.right_hand_position
+		var left_foot := channels.left_foot_position
+		var right_foot := channels.right_foot_position
 		data["limb_targets"] = {
-			"left_hand": UltraReplayFrame.plain(channels.left_hand_position),
-			"right_hand": UltraReplayFrame.plain(channels.right_hand_position),
-			"left_foot": UltraReplayFrame.plain(channels.left_foot_position),
-			"right_foot": UltraReplayFrame.plain(channels.right_foot_position),
+			"left_hand": [left_hand.x, left_hand.y, left_hand.z],
+			"right_hand": [right_hand.x, right_hand.y, right_hand.z],
+			"left_foot": [left_foot.x, left_foot.y, left_foot.z],
+			"right_foot": [right_foot.x, right_foot.y, right_foot.z],
 		}
 	var body_object := entity as CollisionObject3D
 	if body_object != null:
 		data["colliders"] = _colliders(body_object)
 	return data
+
+
+## The names of the entity's enabled abilities, shared by the frames until an ability is
+## enabled or disabled (a recorded frame's data is read, never modified).
+func _ability_names() -> Array:
+	if _abilities_valid:
+		return _abilities
+	var names: Array = []
+	for ability in _server.get_enabled_abilities(entity):
+		names.append(String(ability.name))
+	_abilities = names
+	_abilities_valid = true
+	return names
+
+
+func _on_abilities_changed(changed_entity: Node, _ability: UltraAbility) -> void:
+	if changed_entity == entity:
+		_abilities_valid = false
 
 
 ## Every enabled shape of [param body], in global space, as plain data.

@@ -53,6 +53,21 @@ class EntityRecord:
 	var has_queued := false
 	var started := false
 	var logging := false
+	## Script → the first state or ability that is one (null: none); emptied when a component
+	## registers or leaves, so look-ups by script cost a dictionary read.
+	var by_script: Dictionary[Script, UltraComponent] = {}
+
+	## The first of [param components] whose script is or extends [param script] (remembered).
+	func find(components: Array, script: Script) -> UltraComponent:
+		var known: UltraComponent = by_script.get(script)
+		if known != null or by_script.has(script):
+			return known
+		for component: UltraComponent in components:
+			if is_instance_of(component, script):
+				known = component
+				break
+		by_script[script] = known
+		return known
 
 
 func _ready() -> void:
@@ -76,6 +91,8 @@ func register_component(component: UltraComponent) -> void:
 		_records[entity] = record
 		if not entity.is_node_ready():
 			entity.ready.connect(_start_entity.bind(record), CONNECT_ONE_SHOT)
+	record.by_script.clear()
+	component._record = record
 	if component is UltraState:
 		record.states.append(component as UltraState)
 		component.process_mode = Node.PROCESS_MODE_DISABLED
@@ -98,6 +115,8 @@ func unregister_component(component: UltraComponent) -> void:
 	var record: EntityRecord = _records.get(component.entity)
 	if record == null:
 		return
+	record.by_script.clear()
+	component._record = null
 	if component is UltraState:
 		record.states.erase(component as UltraState)
 	elif component is UltraAbility:
@@ -141,10 +160,7 @@ func get_state(entity: Node, script: Script) -> UltraState:
 	var record: EntityRecord = _records.get(entity)
 	if record == null:
 		return null
-	for state in record.states:
-		if is_instance_of(state, script):
-			return state
-	return null
+	return record.find(record.states, script) as UltraState
 
 
 ## The ability of [param entity] whose script is or extends [param script], or [code]null[/code].
@@ -152,10 +168,7 @@ func get_ability(entity: Node, script: Script) -> UltraAbility:
 	var record: EntityRecord = _records.get(entity)
 	if record == null:
 		return null
-	for ability in record.abilities:
-		if is_instance_of(ability, script):
-			return ability
-	return null
+	return record.find(record.abilities, script) as UltraAbility
 
 
 #endregion

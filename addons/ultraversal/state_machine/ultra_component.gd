@@ -41,7 +41,7 @@ var entity: Node:
 ## The entity's active state.
 var current_state: UltraState:
 	get:
-		return null if _server == null else _server.get_current_state(_entity)
+		return null if _record == null else _record.current_state
 ## The switch in progress: set only while the old state exits and the new one enters.
 var current_switch: UltraStateSwitch:
 	get:
@@ -58,6 +58,10 @@ var helpers: Array[UltraComponentHelper]:
 var _entity: Node
 var _server: StateMachineScript
 var _helpers: Array[UltraComponentHelper] = []
+# The entity's record in the StateMachine while registered (set by it): fast reads of the state.
+var _record: StateMachineScript.EntityRecord
+# Script → the first helper that is one (null: none); emptied when helpers change.
+var _helper_by_script: Dictionary[Script, UltraComponentHelper] = {}
 ## Hooks per (event, slot): index [code]event * 2 + slot[/code].
 var _hooks: Array[Array] = []
 
@@ -125,10 +129,15 @@ func get_disabled_abilities() -> Array[UltraAbility]:
 ## The first attached helper whose script is or extends [param script], or [code]null[/code]
 ## (no copy of [member helpers] is made: cheap enough to call every frame).
 func find_helper(script: Script) -> UltraComponentHelper:
+	var known: UltraComponentHelper = _helper_by_script.get(script)
+	if known != null or _helper_by_script.has(script):
+		return known
 	for helper in _helpers:
 		if is_instance_of(helper, script):
-			return helper
-	return null
+			known = helper
+			break
+	_helper_by_script[script] = known
+	return known
 
 
 ## The attached helpers whose script is or extends [param script], in tree order.
@@ -157,18 +166,35 @@ func add_hook(event: Event, slot: Slot, hook: Callable) -> void:
 		_report("%s: hook %s is already added" % [name, hook])
 		return
 	hooks.append(hook)
+	_update_processing()
 
 
 ## Removes a hook added with [method add_hook].
 func remove_hook(event: Event, slot: Slot, hook: Callable) -> void:
 	var hooks: Array[Callable] = _hooks[event * 2 + slot]
 	hooks.erase(hook)
+	_update_processing()
+
+
+## Whether the engine calls this component every process frame ([param physics] false) or every
+## physics frame (true): only when its script overrides the matching virtual
+## ([method _component_process], [method _component_physics_process]) or a hook waits for the
+## event. A component with nothing to do in a frame costs nothing in it.
+func processes_event(physics: bool) -> bool:
+	var event := Event.PHYSICS_PROCESS if physics else Event.PROCESS
+	if not (_hooks[event * 2].is_empty() and _hooks[event * 2 + 1].is_empty()):
+		return true
+	var method := &"_component_physics_process" if physics else &"_component_process"
+	return UltraComponentHelper.overrides(get_script() as Script, method)
 
 
 ## Dispatches [param event] now: pre hooks, own handler, post hooks. Used by the StateMachine.
 func dispatch(event: Event, delta: float = 0.0) -> void:
 	var pre: Array[Callable] = _hooks[event * 2]
 	var post: Array[Callable] = _hooks[event * 2 + 1]
+	if pre.is_empty() and post.is_empty():
+		_handle(event, delta)
+		return
 	var with_delta := event == Event.PROCESS or event == Event.PHYSICS_PROCESS
 	for hook in pre:
 		if with_delta:
@@ -187,18 +213,30 @@ func _attach_helper(helper: UltraComponentHelper) -> void:
 	if _helpers.has(helper):
 		return
 	_helpers.append(helper)
+	_helper_by_script.clear()
+	# Only the slots the helper's script fills in: an empty slot would be a call for nothing.
 	for event: int in Event.values():
-		add_hook(event, Slot.PRE, helper._pre_hook(event))
-		add_hook(event, Slot.POST, helper._post_hook(event))
+		if helper.fills_slot(event, Slot.PRE):
+			add_hook(event, Slot.PRE, helper._pre_hook(event))
+		if helper.fills_slot(event, Slot.POST):
+			add_hook(event, Slot.POST, helper._post_hook(event))
 
 
 func _detach_helper(helper: UltraComponentHelper) -> void:
 	if not _helpers.has(helper):
 		return
 	_helpers.erase(helper)
+	_helper_by_script.clear()
 	for event: int in Event.values():
 		remove_hook(event, Slot.PRE, helper._pre_hook(event))
 		remove_hook(event, Slot.POST, helper._post_hook(event))
+
+
+func _update_processing() -> void:
+	if not is_node_ready() or Engine.is_editor_hint() or _server == null or _entity == null:
+		return
+	set_process(processes_event(false))
+	set_physics_process(processes_event(true))
 
 
 #endregion
@@ -269,6 +307,7 @@ func _ready() -> void:
 		return
 	_server.register_component(self)
 	dispatch(Event.READY)
+	_update_processing()
 
 
 func _exit_tree() -> void:

@@ -34,6 +34,9 @@ const _POST_METHODS: Array[StringName] = [
 ]
 
 ## The component this helper belongs to.
+## Script → the names of the methods it overrides (see [method overrides]), found once per script.
+static var _overridden_by_script: Dictionary[Script, Dictionary] = {}
+
 var host: UltraComponent:
 	get:
 		return _host
@@ -126,6 +129,31 @@ func helper_name() -> String:
 ## Extra warnings of a subclass (for example a required host type); shown in the editor.
 func _get_helper_warnings(_candidate_host: UltraComponent) -> PackedStringArray:
 	return PackedStringArray()
+
+
+## Whether this helper's script fills in the [param slot] of [param event] (overrides
+## [code]_pre_…[/code] / [code]_post_…[/code]); the host only hooks the slots that are filled in.
+func fills_slot(event: UltraComponent.Event, slot: UltraComponent.Slot) -> bool:
+	var methods := _PRE_METHODS if slot == UltraComponent.Slot.PRE else _POST_METHODS
+	return overrides(get_script() as Script, methods[event])
+
+
+## Whether [param script] (or one of its base scripts) overrides [param method], a method that
+## a base script of it declares: the method is declared more than once along the inheritance
+## chain. Looked up once per script.
+static func overrides(script: Script, method: StringName) -> bool:
+	if script == null:
+		return false
+	var found: Dictionary = _overridden_by_script.get(script, {})
+	if found.is_empty() and not _overridden_by_script.has(script):
+		var seen := {}
+		for info in script.get_script_method_list():
+			var method_name: StringName = info["name"]
+			if seen.has(method_name):
+				found[method_name] = true
+			seen[method_name] = true
+		_overridden_by_script[script] = found
+	return found.has(method)
 
 
 func _pre_hook(event: UltraComponent.Event) -> Callable:
