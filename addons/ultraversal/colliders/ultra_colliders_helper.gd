@@ -56,20 +56,27 @@ func _post_ready() -> void:
 	_player = body as UltraPlayer
 	if _player != null:
 		_slots = _player.body_slots
-		_player.body_slots_updated.connect(update_slots)
 	_registration.update(_slots)
 	_registration.disable()
 
 
 func _pre_enter() -> void:
-	if _registration != null:
-		_registration.update(_slots)
-		_registration.enable()
+	if _registration == null:
+		return
+	# Only the active state's colliders follow the body parts: the others wait disconnected.
+	if _player != null:
+		_slots = _player.body_slots
+		if not _player.body_slots_updated.is_connected(update_slots):
+			_player.body_slots_updated.connect(update_slots)
+	_registration.update(_slots)
+	_registration.enable()
 
 
 func _post_exit() -> void:
 	if _registration != null:
 		_registration.disable()
+	if _player != null and _player.body_slots_updated.is_connected(update_slots):
+		_player.body_slots_updated.disconnect(update_slots)
 
 
 func _exit_tree() -> void:

@@ -62,6 +62,8 @@ var _helpers: Array[UltraComponentHelper] = []
 var _record: StateMachineScript.EntityRecord
 # Script → the first helper that is one (null: none); emptied when helpers change.
 var _helper_by_script: Dictionary[Script, UltraComponentHelper] = {}
+# Whether physics hooks wait (else the engine's physics call goes straight to the handler).
+var _physics_hooked := true
 ## Hooks per (event, slot): index [code]event * 2 + slot[/code].
 var _hooks: Array[Array] = []
 
@@ -237,6 +239,8 @@ func _update_processing() -> void:
 		return
 	set_process(processes_event(false))
 	set_physics_process(processes_event(true))
+	var physics := Event.PHYSICS_PROCESS * 2
+	_physics_hooked = not (_hooks[physics].is_empty() and _hooks[physics + 1].is_empty())
 
 
 #endregion
@@ -321,7 +325,10 @@ func _process(delta: float) -> void:
 
 
 func _physics_process(delta: float) -> void:
-	dispatch(Event.PHYSICS_PROCESS, delta)
+	if _physics_hooked:
+		dispatch(Event.PHYSICS_PROCESS, delta)
+	else:
+		_component_physics_process(delta)
 
 
 func _notification(what: int) -> void:
