@@ -19,6 +19,9 @@ extends ParkourState
 ## The phases of Moving.
 enum Phase { STARTING, MOVING, TURNING_AROUND, STOPPING }
 
+## The phases' names, by phase (for the debug text; Phase.keys() builds an array every call).
+const PHASE_NAMES: PackedStringArray = ["STARTING", "MOVING", "TURNING_AROUND", "STOPPING"]
+
 @export_group("Configurations")
 ## The walk: speeds and steps.
 @export var walk_configuration: ParkourMovementConfiguration
@@ -249,7 +252,7 @@ func get_debug_text() -> Array[String]:
 	lines.append(
 		(
 			"phase %s, blend %.2f, slope %.1f°"
-			% [Phase.keys()[phase], blend_weight, rad_to_deg(slope_angle)]
+			% [PHASE_NAMES[phase], blend_weight, rad_to_deg(slope_angle)]
 		)
 	)
 	return lines

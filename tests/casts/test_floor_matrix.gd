@@ -138,3 +138,8 @@ func test_on_a_20_degree_slope_the_player_finds_a_pair() -> void:
 		assert_almost_eq(matrix.cells[i].normal.angle_to(Vector3.UP), deg_to_rad(20.0), 0.01)
 	assert_eq(player.get_frame_casts().size(), 9, "9 rays recorded")
 	assert_eq(player.get_frame_casts()[4].id, "floor_matrix/4")
+
+
+func test_choice_names_match_the_choices() -> void:
+	assert_eq(UltraFloorMatrix.CHOICE_NAMES, PackedStringArray(UltraFloorMatrix.Choice.keys()))
+	assert_true(str(UltraFloorMatrix.choose([] as Array[UltraCastRecord])).contains("NONE"))

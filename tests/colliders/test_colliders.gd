@@ -249,6 +249,14 @@ func test_a_disabled_collider_set_is_not_moved_by_new_slots() -> void:
 	player.set_body_slots({UltraPlayerCollider.Slot.HEAD: Transform3D(Basis.IDENTITY, Vector3.UP)})
 	assert_eq(reg_b.updates, updates_before, "the inactive state's shapes stay where they were")
 	assert_eq(_helper(a).registration.updates, reg_a_before + 1, "the active state's shapes move")
+	assert_true(player.body_slots_updated.is_connected(_helper(a).update_slots))
+	assert_false(
+		player.body_slots_updated.is_connected(_helper(b).update_slots),
+		"an inactive state's helper does not even listen"
+	)
+	a.switch_state(b)
+	assert_false(player.body_slots_updated.is_connected(_helper(a).update_slots), "after exit")
+	assert_true(player.body_slots_updated.is_connected(_helper(b).update_slots), "after enter")
 
 
 func test_a_newly_enabled_collider_set_matches_the_slots_at_once() -> void:

@@ -88,3 +88,56 @@ func test_walking_into_a_wall_neither_tunnels_nor_jitters() -> void:
 	for i in range(positions.size() - 30, positions.size()):
 		assert_vector3_near(positions[i], last, 0.002, "at rest against the wall")
 	assert_no_engine_errors()
+
+
+func test_the_debug_text_names_the_phase() -> void:
+	assert_eq(ParkourMoving.PHASE_NAMES, PackedStringArray(ParkourMoving.Phase.keys()))
+	level.add_floor()
+	await spawn(Vector3.ZERO)
+	hold(&"move_forward")
+	await step_physics(5)
+	var moving := _moving()
+	assert_true(
+		"\n".join(moving.get_debug_text()).contains(ParkourMoving.PHASE_NAMES[moving.phase]),
+		"the current phase's name"
+	)
+
+
+func test_the_replay_records_the_players_casts_and_colliders_of_each_frame() -> void:
+	level.add_floor()
+	await spawn(Vector3.ZERO)
+	var recorder := player.get_node("ReplayRecorder") as UltraReplayRecorder
+	hold(&"move_forward")
+	await step_physics(20)
+	var last := recorder.replay.get_frame(recorder.replay.frame_count() - 1)
+	var expected: Array = []
+	for cast in player.get_last_frame_casts():
+		expected.append(cast.to_plain())
+	assert_gt(expected.size(), 0, "Moving casts its floor rays")
+	assert_eq(last.player["casts"], expected, "the frame's casts, as plain data")
+	var colliders: Array = last.player["colliders"]
+	assert_gt(colliders.size(), 0)
+	var recorded: Array = (colliders[0] as Dictionary)["transform"]
+	var owner_id := -1
+	for id in player.get_shape_owners():
+		if not player.is_shape_owner_disabled(id):
+			owner_id = id
+			break
+	var placed := player.global_transform * player.shape_owner_get_transform(owner_id)
+	assert_eq(recorded, UltraReplayFrame.plain(placed), "where the enabled collider was")
+	assert_eq(last.player["abilities"], _enabled_ability_names())
+	assert_has(last.player["abilities"], "Roll")
+	assert_true(StateMachine.disable_ability(player, ParkourRoll))
+	await step_physics(1)
+	last = recorder.replay.get_frame(recorder.replay.frame_count() - 1)
+	assert_false(
+		(last.player["abilities"] as Array).has("Roll"), "the names follow a disabled ability"
+	)
+	assert_eq(last.player["abilities"], _enabled_ability_names())
+
+
+func _enabled_ability_names() -> Array:
+	var names: Array = []
+	for ability in StateMachine.get_enabled_abilities(player):
+		names.append(String(ability.name))
+	return names

@@ -71,6 +71,34 @@ func test_debug_data_round_trips_as_plain_data() -> void:
 	assert_eq(decoded.game["physics_frame"] as int, 120)
 
 
+func test_deferred_casts_become_plain_data_when_the_player_data_is_first_read() -> void:
+	var ray := UltraCastRecord.ray(
+		"floor", Vector3(0, 1, 0), Vector3(0, -1, 0), true, Vector3.ZERO, Vector3.UP
+	)
+	var frame := UltraReplayFrame.new()
+	frame.player = {"state": "Moving"}
+	frame.defer_casts([ray])
+	assert_true(frame.has_deferred_casts(), "kept as objects until read")
+	var casts: Array = frame.player["casts"]
+	assert_false(frame.has_deferred_casts())
+	assert_eq(casts, [ray.to_plain()])
+	assert_eq(frame.player["state"], "Moving", "the rest of the player data is kept")
+	var decoded := UltraReplayFrame.decode(frame.encode())
+	assert_eq((decoded.player["casts"] as Array).size(), 1, "the file holds them")
+	assert_eq((decoded.player["casts"] as Array)[0]["id"], "floor")
+
+
+func test_new_player_data_drops_casts_still_deferred() -> void:
+	var frame := UltraReplayFrame.new()
+	frame.player = {"state": "Moving"}
+	frame.defer_casts([UltraCastRecord.miss("old")])
+	frame.player = {"state": "Falling"}
+	assert_false(frame.has_deferred_casts())
+	assert_false(frame.player.has("casts"))
+	frame.defer_casts([])
+	assert_eq(frame.player["casts"], [], "no casts: an empty list")
+
+
 func test_plain_turns_engine_types_into_numbers_and_text() -> void:
 	var plain: Variant = UltraReplayFrame.plain(
 		{&"v": Vector3(1, 2, 3), "q": Quaternion.IDENTITY, "list": [Vector2(4, 5)], "n": null}

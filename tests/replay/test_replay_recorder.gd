@@ -44,6 +44,22 @@ func test_every_physics_frame_is_recorded_after_the_frames_logic() -> void:
 	assert_eq(last.position, capsule.global_position)
 
 
+func test_held_actions_are_read_each_frame_for_every_recorder() -> void:
+	var second := UltraReplayRecorder.new()
+	second.entity = recorder.entity
+	level.add_child(second)
+	hold(&"jump")
+	await step_physics(1)
+	var one := recorder.replay.get_frame(recorder.replay.frame_count() - 1)
+	var two := second.replay.get_frame(second.replay.frame_count() - 1)
+	assert_has(one.game["actions"], "jump")
+	assert_eq(two.game["actions"], one.game["actions"], "both recorders see the same input")
+	release(&"jump")
+	await step_physics(1)
+	one = recorder.replay.get_frame(recorder.replay.frame_count() - 1)
+	assert_false((one.game["actions"] as Array).has("jump"), "released: gone the next frame")
+
+
 func test_the_ring_buffer_keeps_only_the_last_frames() -> void:
 	recorder.capacity = 12
 	await step_physics(40)

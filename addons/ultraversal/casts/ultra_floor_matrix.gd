@@ -29,6 +29,8 @@ enum Choice {
 	ORTHOGONAL_PAIR,  ## A pair of cells on the body's axes (left/right or front/back).
 }
 
+## The choices' names, by choice (for the debug text).
+const CHOICE_NAMES: PackedStringArray = ["NONE", "CENTRE", "DIAGONAL_PAIR", "ORTHOGONAL_PAIR"]
 ## The index of the centre cell.
 const CENTRE := 4
 ## The opposite pairs in order of preference: the two diagonals, then left/right, then front/back.
@@ -188,5 +190,5 @@ static func _ids_for(id_prefix: String) -> PackedStringArray:
 func _to_string() -> String:
 	return (
 		"<FloorMatrix %s cells %d,%d y %.3f adj %.3f>"
-		% [Choice.keys()[choice], left_cell, right_cell, body_y, core_y_offset_adjustment]
+		% [CHOICE_NAMES[choice], left_cell, right_cell, body_y, core_y_offset_adjustment]
 	)

@@ -18,8 +18,10 @@ static var _default: UltraDriverContext
 ## context cleared), so a user that remembers its drivers knows when to look them up again.
 var choice_version := 0
 
-## Piece instance id → Dictionary of its runtime values.
-var _data: Dictionary = {}
+## Piece instance id → Dictionary of its runtime values. Read it directly only in code that runs
+## for every channel every frame and only reads (a missing entry: no values yet); everything else
+## goes through [method data_for].
+var values_by_id: Dictionary = {}
 
 
 ## The context used by calls that pass none (one implicit user).
@@ -33,28 +35,28 @@ static func get_default() -> UltraDriverContext:
 ## read and write it directly.
 func data_for(piece: Object) -> Dictionary:
 	var id := piece.get_instance_id()
-	var found: Variant = _data.get(id)
+	var found: Variant = values_by_id.get(id)
 	if found != null:
 		return found
 	var data := {}
-	_data[id] = data
+	values_by_id[id] = data
 	return data
 
 
 ## Whether [param piece] has runtime values here.
 func has_data(piece: Object) -> bool:
-	return _data.has(piece.get_instance_id())
+	return values_by_id.has(piece.get_instance_id())
 
 
 ## Forgets the runtime values of [param piece].
 func erase(piece: Object) -> void:
-	if _data.erase(piece.get_instance_id()):
+	if values_by_id.erase(piece.get_instance_id()):
 		choice_version += 1
 
 
 ## Forgets every runtime value (every piece starts afresh).
 func clear() -> void:
-	_data.clear()
+	values_by_id.clear()
 	choice_version += 1
 
 
@@ -65,4 +67,4 @@ func note_choice_changed() -> void:
 
 ## How many pieces have runtime values here.
 func size() -> int:
-	return _data.size()
+	return values_by_id.size()

@@ -27,9 +27,12 @@ func get_nested() -> Array[UltraDriverResource]:
 
 
 func _drive(current: float, delta: float, context: UltraDriverContext) -> float:
-	# get_target(context), inlined (this runs for every channel every frame).
-	var owner_driver := _target_driver()
-	var target: float = context.data_for(owner_driver).get(&"target", owner_driver.default_target)
+	# get_target(context), inlined (this runs for every channel every frame): a chain owns its
+	# target, and its values are only read here.
+	var target := default_target
+	var values: Variant = context.values_by_id.get(get_instance_id())
+	if values != null:
+		target = (values as Dictionary).get(&"target", default_target)
 	for function in functions:
 		if function != null:
 			target = function.execute(target, current, delta, context)

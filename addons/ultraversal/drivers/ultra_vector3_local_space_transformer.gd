@@ -57,7 +57,8 @@ func _drive(current: Vector3, delta: float, context: UltraDriverContext) -> Vect
 		var previous: Variant = data.get(&"previous_body")
 		if previous != null:
 			space = previous
-	var driven := inner.drive(space.affine_inverse() * current, delta, context)
+	# inner.drive() without its context check: the context is given here.
+	var driven := inner._drive(space.affine_inverse() * current, delta, context)
 	data[&"previous_body"] = body
 	return body * driven
 

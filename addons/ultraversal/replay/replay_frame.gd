@@ -42,10 +42,49 @@ var bone_poses: Array[Transform3D] = []
 var camera_transform := Transform3D.IDENTITY
 ## The camera's vertical field of view, in degrees.
 var camera_fov := 75.0
-## Player debug data (state, input, look, velocity, casts, …): plain data only.
-var player: Dictionary = {}
+## Player debug data (state, input, look, velocity, casts, …): plain data only. Casts handed over
+## with [method defer_casts] become its [code]"casts"[/code] entry when it is first read.
+var player: Dictionary:
+	get:
+		if _deferred_casts != null:
+			_settle_casts()
+		return _player
+	set(value):
+		_player = value
+		_deferred_casts = null
 ## Game debug data (frame rate, physics frame, tick, actions, errors): plain data only.
 var game: Dictionary = {}
+
+var _player: Dictionary = {}
+# The recorded casts (objects with to_plain()) not yet turned into plain data; null: none.
+var _deferred_casts: Variant = null
+
+
+## Hands the frame its casts as the recorded objects (each with a [code]to_plain()[/code] method,
+## like [UltraCastRecord]), set after [member player]: they become plain data in
+## [code]player["casts"][/code] only when [member player] is first read — by the timeline, the
+## overlay, the file — so recording a frame does not pay for casts nobody looks at. The records
+## must not change afterwards (a recorded cast is read, never modified).
+func defer_casts(records: Array) -> void:
+	_deferred_casts = records
+
+
+## Whether casts handed over with [method defer_casts] still wait to become plain data.
+func has_deferred_casts() -> bool:
+	return _deferred_casts != null
+
+
+func _settle_casts() -> void:
+	var records: Array = _deferred_casts
+	_deferred_casts = null
+	var casts: Array = []
+	for record: Variant in records:
+		var object := record as Object
+		if object != null and object.has_method("to_plain"):
+			casts.append(object.call("to_plain"))
+		else:
+			casts.append(plain(record))
+	_player["casts"] = casts
 
 
 ## The frame as bytes (the file format's frame record).

@@ -22,6 +22,11 @@ signal replay_saved(path: String)
 ## Physics priority: after every node and after the StateMachine's queued switches.
 const PHYSICS_PRIORITY := (1 << 30) + 10
 
+# The held actions of the physics frame _held_frame (shared by every recorder; read, never changed).
+static var _held: Array = []
+static var _held_frame := -1
+static var _held_action_count := -1
+
 ## The body recorded.
 @export var entity: Node3D
 ## The model's skeleton whose poses are recorded for playback (optional).
@@ -114,6 +119,10 @@ func record_frame() -> UltraReplayFrame:
 	if record_debug:
 		frame.player = _player_data()
 		frame.game = _game_data()
+		# The casts stay objects until the frame is read (most frames never are).
+		var player := entity as UltraPlayer
+		if player != null:
+			frame.defer_casts(player.get_frame_casts())
 	replay.push_frame(frame)
 	frame_recorded.emit(frame)
 	# Every other frame is enough for the timeline and keeps the debugger's queue small.
@@ -214,12 +223,7 @@ func _player_data() -> Dictionary:
 			# Lines of text are plain already (a fresh array every call).
 			var lines: Variant = state.call("get_debug_text")
 			data["state_text"] = lines if lines is Array[String] else UltraReplayFrame.plain(lines)
-	if player != null:
-		var casts: Array = []
-		for cast in player.get_frame_casts():
-			casts.append(cast.to_plain())
-		data["casts"] = casts
-	elif entity.has_method("get_frame_casts"):
+	if player == null and entity.has_method("get_frame_casts"):
 		var casts: Array = []
 		for cast: Variant in entity.call("get_frame_casts") as Array:
 			casts.append(_plain_of(cast))
@@ -269,9 +273,11 @@ func _colliders(body: CollisionObject3D) -> Array:
 	for owner_id in body.get_shape_owners():
 		if body.is_shape_owner_disabled(owner_id):
 			continue
-		var where: Variant = UltraReplayFrame.plain(
-			body_transform * body.shape_owner_get_transform(owner_id)
-		)
+		var global := body_transform * body.shape_owner_get_transform(owner_id)
+		var b := global.basis
+		var o := global.origin
+		# UltraReplayFrame.plain(global), written out (this runs every frame).
+		var where := [b.x.x, b.x.y, b.x.z, b.y.x, b.y.y, b.y.z, b.z.x, b.z.y, b.z.z, o.x, o.y, o.z]
 		for i in body.shape_owner_get_shape_count(owner_id):
 			var shape := body.shape_owner_get_shape(owner_id, i)
 			shapes.append({"transform": where, "shape": _describe(shape)})
@@ -316,13 +322,19 @@ func _channels() -> UltraAnimationChannels:
 
 
 func _game_data() -> Dictionary:
-	var held: Array[String] = []
-	for action in _actions:
-		if Input.is_action_pressed(action):
-			held.append(String(action))
+	# The input is the same for every recorder of a physics frame: looked up once per frame.
+	var physics_frame := Engine.get_physics_frames()
+	if physics_frame != _held_frame or _actions.size() != _held_action_count:
+		_held_frame = physics_frame
+		_held_action_count = _actions.size()
+		_held = []
+		for action in _actions:
+			if Input.is_action_pressed(action):
+				_held.append(String(action))
+	var held := _held
 	return {
 		"fps": Engine.get_frames_per_second(),
-		"physics_frame": Engine.get_physics_frames(),
+		"physics_frame": physics_frame,
 		"ticks_usec": Time.get_ticks_usec(),
 		UltraTimelineModel.ACTIONS_KEY: held,
 		UltraTimelineModel.ERRORS_KEY: Array(_errors.drain()),

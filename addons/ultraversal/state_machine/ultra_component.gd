@@ -110,11 +110,15 @@ func toggle_ability(target: Variant) -> bool:
 
 ## The entity's state whose script is (or extends) [param script], or [code]null[/code].
 func get_state(script: Script) -> UltraState:
+	if _record != null:
+		return _record.find(_record.states, script) as UltraState
 	return null if _server == null else _server.get_state(_entity, script)
 
 
 ## The entity's ability whose script is (or extends) [param script], or [code]null[/code].
 func get_ability(script: Script) -> UltraAbility:
+	if _record != null:
+		return _record.find(_record.abilities, script) as UltraAbility
 	return null if _server == null else _server.get_ability(_entity, script)
 
 

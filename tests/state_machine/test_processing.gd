@@ -1,0 +1,124 @@
+extends UltraTest
+## The StateMachine processes only what has work to do: a component's engine callbacks run only
+## when its script overrides the per-frame virtuals or a hook waits, helpers hook only the slots
+## they fill in, and look-ups by script follow components and helpers coming and going.
+
+const RecordingAbility := preload("fixtures/recording_ability.gd")
+const OtherState := preload("fixtures/other_state.gd")
+const RecordingState := preload("fixtures/recording_state.gd")
+
+var entity: Node3D
+var a: RecordingState
+var c: OtherState
+var jump: RecordingAbility
+
+
+## Builds an entity with states A (initial) and C and the ability Jump (on).
+func _build(extra: Callable = Callable()) -> void:
+	entity = Node3D.new()
+	entity.name = "Entity"
+	UltraEntity.mark(entity)
+	a = RecordingState.new()
+	a.name = "A"
+	a.initial_state = true
+	entity.add_child(a)
+	c = OtherState.new()
+	c.name = "C"
+	entity.add_child(c)
+	jump = RecordingAbility.new()
+	jump.name = "Jump"
+	jump.enabled_on_start = true
+	entity.add_child(jump)
+	if extra.is_valid():
+		extra.call()
+	add_node(entity)
+
+
+## An ability whose script fills in nothing per frame.
+class QuietAbility:
+	extends UltraAbility
+
+
+## A helper that fills in only the physics slots.
+class PhysicsOnlyHelper:
+	extends UltraComponentHelper
+	var calls := 0
+
+	func _pre_physics_process(_delta: float) -> void:
+		calls += 1
+
+
+func _quiet(ability_name: String) -> QuietAbility:
+	var quiet := QuietAbility.new()
+	quiet.name = ability_name
+	quiet.enabled_on_start = true
+	entity.add_child(quiet)
+	return quiet
+
+
+func test_a_component_without_per_frame_code_is_not_processed() -> void:
+	_build(func() -> void: _quiet("Quiet"))
+	var quiet := a.get_ability(QuietAbility) as QuietAbility
+	await step_physics(1)
+	assert_true(StateMachine.is_ability_enabled(entity, quiet))
+	assert_false(quiet.is_processing(), "no _component_process: no process calls")
+	assert_false(quiet.is_physics_processing(), "no _component_physics_process: no physics calls")
+	assert_true(jump.is_processing() and jump.is_physics_processing(), "overrides both: both")
+	var physics_before := jump.physics_frames
+	await step_physics(3)
+	assert_eq(jump.physics_frames, physics_before + 3)
+
+
+func test_a_hook_turns_processing_on_and_removing_it_off() -> void:
+	_build(func() -> void: _quiet("Quiet"))
+	var quiet := a.get_ability(QuietAbility) as QuietAbility
+	var calls := [0]
+	var hook := func(_delta: float) -> void: calls[0] += 1
+	quiet.add_hook(UltraComponent.Event.PHYSICS_PROCESS, UltraComponent.Slot.POST, hook)
+	assert_true(quiet.is_physics_processing())
+	assert_false(quiet.is_processing(), "only the hooked event")
+	await step_physics(2)
+	assert_eq(calls[0], 2)
+	quiet.remove_hook(UltraComponent.Event.PHYSICS_PROCESS, UltraComponent.Slot.POST, hook)
+	assert_false(quiet.is_physics_processing())
+	await step_physics(2)
+	assert_eq(calls[0], 2, "not called once removed")
+
+
+func test_a_helper_hooks_only_the_slots_it_fills_in() -> void:
+	var helper := PhysicsOnlyHelper.new()
+	_build(func() -> void: _quiet("Quiet").add_child(helper))
+	var quiet := a.get_ability(QuietAbility) as QuietAbility
+	assert_true(helper.fills_slot(UltraComponent.Event.PHYSICS_PROCESS, UltraComponent.Slot.PRE))
+	assert_false(helper.fills_slot(UltraComponent.Event.PROCESS, UltraComponent.Slot.PRE))
+	assert_false(helper.fills_slot(UltraComponent.Event.PHYSICS_PROCESS, UltraComponent.Slot.POST))
+	assert_true(quiet.is_physics_processing(), "the helper's physics slot needs the calls")
+	assert_false(quiet.is_processing(), "no helper fills a process slot")
+	await step_physics(3)
+	assert_eq(helper.calls, 3)
+	helper.free()
+	assert_false(quiet.is_physics_processing(), "the helper left: nothing to do per frame")
+
+
+func test_overrides_reads_the_inheritance_chain() -> void:
+	var ability_script: Script = RecordingAbility
+	assert_true(UltraComponentHelper.overrides(ability_script, &"_component_physics_process"))
+	assert_false(UltraComponentHelper.overrides(QuietAbility, &"_component_physics_process"))
+	assert_false(UltraComponentHelper.overrides(UltraComponent, &"_component_process"))
+	assert_false(UltraComponentHelper.overrides(null, &"_component_process"))
+
+
+func test_look_ups_by_script_follow_components_and_helpers_coming_and_going() -> void:
+	_build()
+	assert_eq(a.get_ability(QuietAbility), null)
+	assert_eq(a.find_helper(PhysicsOnlyHelper), null)
+	var quiet := _quiet("Quiet")
+	assert_eq(a.get_ability(QuietAbility), quiet, "a new ability is found after a miss")
+	var helper := PhysicsOnlyHelper.new()
+	a.add_child(helper)
+	assert_eq(a.find_helper(PhysicsOnlyHelper), helper, "a new helper is found after a miss")
+	helper.free()
+	assert_eq(a.find_helper(PhysicsOnlyHelper), null, "a helper that left is not found")
+	quiet.free()
+	assert_eq(a.get_ability(QuietAbility), null, "an ability that left is not found")
+	assert_eq(a.get_state(OtherState), c)
