@@ -259,6 +259,33 @@ func test_a_disabled_collider_set_is_not_moved_by_new_slots() -> void:
 	assert_true(player.body_slots_updated.is_connected(_helper(b).update_slots), "after enter")
 
 
+func test_a_shape_is_passed_to_the_body_only_when_its_place_changes() -> void:
+	var fixed := _state_with("Standing", _capsule_set(), true)
+	var head := _state_with("Crouching", _head_set(0.2), false)
+	var player := level.add_player(Vector3.ZERO, [fixed, head] as Array[UltraState], false)
+	await step_physics(1)
+	var registration := _helper(fixed).registration
+	var moves := registration.moves
+	var updates := registration.updates
+	for i in 5:
+		player.set_body_slots(
+			{UltraPlayerCollider.Slot.HEAD: Transform3D(Basis.IDENTITY, i * Vector3.UP)}
+		)
+	assert_eq(registration.updates, updates + 5, "updated on every publish")
+	assert_eq(registration.moves, moves, "a capsule fixed to the body stays put")
+	fixed.switch_state(head)
+	var following := _helper(head).registration
+	var before := following.moves
+	player.set_body_slots({UltraPlayerCollider.Slot.HEAD: Transform3D(Basis.IDENTITY, Vector3.UP)})
+	assert_eq(following.moves, before + 1, "a moved slot moves the shape")
+	player.set_body_slots({UltraPlayerCollider.Slot.HEAD: Transform3D(Basis.IDENTITY, Vector3.UP)})
+	assert_eq(following.moves, before + 1, "the same slot again: nothing to pass on")
+	player.set_body_slots({UltraPlayerCollider.Slot.HEAD: Transform3D(Basis.IDENTITY, Vector3.ONE)})
+	assert_eq(following.moves, before + 2)
+	var owner_id := following.owner_ids()[0]
+	assert_vector3_near(player.shape_owner_get_transform(owner_id).origin, Vector3.ONE, 1e-6)
+
+
 func test_a_newly_enabled_collider_set_matches_the_slots_at_once() -> void:
 	var a := _state_with("Standing", _head_set(0.2), true)
 	var b := _state_with("Crouching", _head_set(0.3), false)

@@ -12,8 +12,10 @@ var body: CollisionObject3D:
 	get:
 		return _body
 
-## How many times [method update] moved the shapes (for tests and profiling).
+## How many times [method update] ran (for tests and profiling).
 var updates := 0
+## How many shape moves [method update] passed to the body: only shapes whose place changed.
+var moves := 0
 
 var _body: CollisionObject3D
 var _colliders: Array[UltraPlayerCollider] = []
@@ -53,7 +55,12 @@ func update(slots: Dictionary) -> void:
 	if not is_instance_valid(_body):
 		return
 	for i in _owners.size():
-		_body.shape_owner_set_transform(_owners[i], _colliders[i].transform_for(slots))
+		var placed := _colliders[i].transform_for(slots)
+		# A shape moved to where it already is still makes the physics engine rebuild the body's
+		# shape (tens of µs): a collider fixed to the body is set once, not every frame.
+		if placed != _body.shape_owner_get_transform(_owners[i]):
+			_body.shape_owner_set_transform(_owners[i], placed)
+			moves += 1
 	updates += 1
 
 

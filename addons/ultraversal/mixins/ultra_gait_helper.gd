@@ -39,6 +39,8 @@ var blend_weight := 0.0
 var pose := UltraGaitPose.new()
 
 var _gait_override: UltraGaitState
+var _uses_host: UltraComponent
+var _uses: UltraUsesGaitStateHelper
 
 
 ## The thesis' blend: [code]invlerp(walk_top, run_top, clamp(|v|, walk_top, run_top))[/code].
@@ -55,9 +57,12 @@ static func find_on(component: UltraComponent) -> UltraGaitHelper:
 
 ## The gait this helper animates: the state's UsesGaitState helper's (a fresh one without it).
 func get_gait_state() -> UltraGaitState:
-	var uses := UltraUsesGaitStateHelper.find_on(host)
-	if uses != null:
-		return uses.gait_state
+	# The host's UsesGaitState helper, looked up once per host (asked several times a frame).
+	if host != _uses_host or not is_instance_valid(_uses) or _uses.host != host:
+		_uses_host = host
+		_uses = UltraUsesGaitStateHelper.find_on(host)
+	if _uses != null:
+		return _uses.gait_state
 	if _gait_override == null:
 		_gait_override = UltraGaitState.new()
 	return _gait_override
