@@ -8,6 +8,11 @@ extends SceneTree
 ## [br]- [code]players_per_tick[/code]: how many such players fit in a 16.6 ms frame.
 ## [br]- [code]player_frame_with_meshes[/code]: the same with the mannequin's meshes and bone
 ## attachments kept (what a visible player costs besides rendering).
+## [br]- [code]player_frame_without_debug_data[/code]: the same with the replay recorder keeping
+## only the pose (its debug data — state, casts, colliders, input — off).
+## [br]- [code]reference_capsule_frame[/code]: a bare capsule [CharacterBody3D] whose GDScript
+## calls [method CharacterBody3D.move_and_slide] every physics frame, measured the same way: what
+## the engine's own character costs; [code]player_frame_vs_capsule[/code] is the ratio.
 ## [br]The players run forward on a wide floor with the real player scene: abilities, states,
 ## helpers, casts, move_and_slide, the animator helpers, the skeleton modifiers (IK) and the
 ## colliders. Simulated players have no rendering: their HUD and the mannequin's visual parts
@@ -31,19 +36,26 @@ func _run() -> void:
 	UltraInputActions.ensure_registered()
 	var best := INF
 	var visible := INF
+	var no_debug := INF
+	var capsule := INF
 	for round in ROUNDS:
 		var empty := await _frame_usec(0, false)
 		best = minf(best, maxf(await _frame_usec(CROWD, false) - empty, 0.0) / CROWD)
 		visible = minf(visible, maxf(await _frame_usec(CROWD, true) - empty, 0.0) / CROWD)
+		no_debug = minf(no_debug, maxf(await _frame_usec(CROWD, false, false) - empty, 0.0) / CROWD)
+		capsule = minf(capsule, maxf(await _capsules_usec(CROWD) - empty, 0.0) / CROWD)
 	print("BENCH player_frame %.1f us" % best)
 	print("BENCH players_per_tick %d players" % floori(FRAME_BUDGET_USEC / maxf(best, 1.0)))
 	print("BENCH player_frame_with_meshes %.1f us" % visible)
+	print("BENCH player_frame_without_debug_data %.1f us" % no_debug)
+	print("BENCH reference_capsule_frame %.1f us" % capsule)
+	print("BENCH player_frame_vs_capsule %.1f x" % (best / maxf(capsule, 0.01)))
 	quit()
 
 
 ## The mean frame time, microseconds, of a level with [param count] running players (with the
-## mannequin's meshes when [param meshes]).
-func _frame_usec(count: int, meshes: bool) -> float:
+## mannequin's meshes when [param meshes], the replay's debug data when [param debug_data]).
+func _frame_usec(count: int, meshes: bool, debug_data: bool = true) -> float:
 	var level := Node3D.new()
 	root.add_child(level)
 	UltraLevelGeometry.flat_floor(level, Vector2(400.0, 400.0))
@@ -57,6 +69,7 @@ func _frame_usec(count: int, meshes: bool) -> float:
 			for child in player.player_model.skeleton.get_children():
 				if child is BoneAttachment3D:
 					child.free()
+		(player.get_node("ReplayRecorder") as UltraReplayRecorder).record_debug = debug_data
 		level.add_child(player)
 	Input.action_press(UltraInputActions.MOVE_FORWARD)
 	Input.action_press(UltraInputActions.RUN)
@@ -68,6 +81,42 @@ func _frame_usec(count: int, meshes: bool) -> float:
 	var elapsed := Time.get_ticks_usec() - start
 	Input.action_release(UltraInputActions.MOVE_FORWARD)
 	Input.action_release(UltraInputActions.RUN)
+	root.remove_child(level)
+	level.free()
+	return float(elapsed) / FRAMES
+
+
+## A capsule body that runs forward with move_and_slide every physics frame.
+class Capsule:
+	extends CharacterBody3D
+
+	func _physics_process(delta: float) -> void:
+		velocity = Vector3(0.0, -9.8 * delta, -5.5)
+		move_and_slide()
+
+
+## The mean frame time, microseconds, of a level with [param count] bare capsules.
+func _capsules_usec(count: int) -> float:
+	var level := Node3D.new()
+	root.add_child(level)
+	UltraLevelGeometry.flat_floor(level, Vector2(400.0, 400.0))
+	for i in count:
+		var body := Capsule.new()
+		var shape := CollisionShape3D.new()
+		var capsule := CapsuleShape3D.new()
+		capsule.radius = 0.3
+		capsule.height = 1.5
+		shape.shape = capsule
+		shape.position.y = 1.05
+		body.add_child(shape)
+		body.position = Vector3((i - count * 0.5) * 3.0, 0.0, 150.0)
+		level.add_child(body)
+	for i in WARMUP_FRAMES:
+		await physics_frame
+	var start := Time.get_ticks_usec()
+	for i in FRAMES:
+		await process_frame
+	var elapsed := Time.get_ticks_usec() - start
 	root.remove_child(level)
 	level.free()
 	return float(elapsed) / FRAMES
