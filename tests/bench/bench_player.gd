@@ -10,6 +10,8 @@ extends SceneTree
 ## attachments kept (what a visible player costs besides rendering).
 ## [br]- [code]player_frame_without_debug_data[/code]: the same with the replay recorder keeping
 ## only the pose (its debug data — state, casts, colliders, input — off).
+## [br]- [code]player_frame_standing[/code]: the same crowd standing still (Default: the nine
+## rays of the floor matrix every frame instead of Moving's three).
 ## [br]- [code]reference_capsule_frame[/code]: a bare capsule [CharacterBody3D] whose GDScript
 ## calls [method CharacterBody3D.move_and_slide] every physics frame, measured the same way: what
 ## the engine's own character costs; [code]player_frame_vs_capsule[/code] is the ratio.
@@ -38,24 +40,30 @@ func _run() -> void:
 	var visible := INF
 	var no_debug := INF
 	var capsule := INF
+	var standing := INF
 	for round in ROUNDS:
 		var empty := await _frame_usec(0, false)
 		best = minf(best, maxf(await _frame_usec(CROWD, false) - empty, 0.0) / CROWD)
 		visible = minf(visible, maxf(await _frame_usec(CROWD, true) - empty, 0.0) / CROWD)
 		no_debug = minf(no_debug, maxf(await _frame_usec(CROWD, false, false) - empty, 0.0) / CROWD)
 		capsule = minf(capsule, maxf(await _capsules_usec(CROWD) - empty, 0.0) / CROWD)
+		standing = minf(
+			standing, maxf(await _frame_usec(CROWD, false, true, false) - empty, 0.0) / CROWD
+		)
 	print("BENCH player_frame %.1f us" % best)
 	print("BENCH players_per_tick %d players" % floori(FRAME_BUDGET_USEC / maxf(best, 1.0)))
 	print("BENCH player_frame_with_meshes %.1f us" % visible)
 	print("BENCH player_frame_without_debug_data %.1f us" % no_debug)
+	print("BENCH player_frame_standing %.1f us" % standing)
 	print("BENCH reference_capsule_frame %.1f us" % capsule)
 	print("BENCH player_frame_vs_capsule %.1f x" % (best / maxf(capsule, 0.01)))
 	quit()
 
 
 ## The mean frame time, microseconds, of a level with [param count] running players (with the
-## mannequin's meshes when [param meshes], the replay's debug data when [param debug_data]).
-func _frame_usec(count: int, meshes: bool, debug_data: bool = true) -> float:
+## mannequin's meshes when [param meshes], the replay's debug data when [param debug_data];
+## standing still unless [param running]).
+func _frame_usec(count: int, meshes: bool, debug_data: bool = true, running := true) -> float:
 	var level := Node3D.new()
 	root.add_child(level)
 	UltraLevelGeometry.flat_floor(level, Vector2(400.0, 400.0))
@@ -71,8 +79,9 @@ func _frame_usec(count: int, meshes: bool, debug_data: bool = true) -> float:
 					child.free()
 		(player.get_node("ReplayRecorder") as UltraReplayRecorder).record_debug = debug_data
 		level.add_child(player)
-	Input.action_press(UltraInputActions.MOVE_FORWARD)
-	Input.action_press(UltraInputActions.RUN)
+	if running:
+		Input.action_press(UltraInputActions.MOVE_FORWARD)
+		Input.action_press(UltraInputActions.RUN)
 	for i in WARMUP_FRAMES:
 		await physics_frame
 	var start := Time.get_ticks_usec()

@@ -143,3 +143,23 @@ func test_on_a_20_degree_slope_the_player_finds_a_pair() -> void:
 func test_choice_names_match_the_choices() -> void:
 	assert_eq(UltraFloorMatrix.CHOICE_NAMES, PackedStringArray(UltraFloorMatrix.Choice.keys()))
 	assert_true(str(UltraFloorMatrix.choose([] as Array[UltraCastRecord])).contains("NONE"))
+
+
+func test_the_cells_kept_are_the_ones_is_floor_accepts() -> void:
+	var rng := RandomNumberGenerator.new()
+	rng.seed = 7
+	for round in 40:
+		var casts: Array[UltraCastRecord] = []
+		for i in 9:
+			var normal := Vector3(rng.randf_range(-1, 1), rng.randf_range(-0.2, 1), 0.0)
+			if rng.randf() < 0.1:
+				normal = Vector3.ZERO
+			var cast := UltraCastRecord.ray(
+				"", Vector3.UP, Vector3.DOWN, rng.randf() < 0.8, Vector3.ZERO, normal.normalized()
+			)
+			cast.inside = rng.randf() < 0.1
+			casts.append(cast)
+		var angle := rng.randf_range(0.1, 1.4)
+		var matrix := UltraFloorMatrix.choose(casts, angle)
+		for i in 9:
+			assert_eq(matrix.valid[i], UltraFloorMatrix.is_floor(casts[i], angle), "cell %d" % i)

@@ -116,6 +116,25 @@ func test_toggleable_layer_overrides_nothing_when_disabled() -> void:
 	assert_eq(layer_set.get_core_y_offset(), base_y)
 
 
+func test_setting_a_layer_choice_to_what_it_is_changes_no_version() -> void:
+	var balancing := _toggleable(_constant_driver(2.0))
+	var user := UltraDriverContext.new()
+	balancing.set_enabled(false, user)
+	var version := user.choice_version
+	balancing.set_enabled(false, user)
+	assert_eq(user.choice_version, version, "the same again: the remembered drivers stay valid")
+	balancing.set_enabled(true, user)
+	assert_eq(user.choice_version, version + 1, "a real change is noted")
+	assert_true(balancing.get_enabled(user))
+	var choice := UltraBinaryChoiceDriverLayer.new()
+	choice.select(true, user)
+	version = user.choice_version
+	choice.select(true, user)
+	assert_eq(user.choice_version, version)
+	choice.select(false, user)
+	assert_eq(user.choice_version, version + 1)
+
+
 func test_layer_traversal_reaches_every_nested_driver() -> void:
 	var inner := _constant_driver(1.0)
 	var fixed := UltraFloatFixedTimeInterpolationDriver.new()

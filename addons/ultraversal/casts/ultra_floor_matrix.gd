@@ -85,12 +85,21 @@ static func choose(
 ) -> UltraFloorMatrix:
 	var matrix := UltraFloorMatrix.new()
 	matrix.max_floor_angle = floor_angle
+	matrix.cells.resize(9)
+	matrix.valid.resize(9)
+	var count := cell_casts.size()
 	for i in 9:
-		var cast: UltraCastRecord = cell_casts[i] if i < cell_casts.size() else null
+		var cast: UltraCastRecord = cell_casts[i] if i < count else null
 		if cast == null:
 			cast = UltraCastRecord.miss()
-		matrix.cells.append(cast)
-		matrix.valid.append(is_floor(cast, floor_angle))
+		matrix.cells[i] = cast
+		# is_floor(cast, floor_angle), written out: nine cells every frame of a standing player.
+		matrix.valid[i] = (
+			cast.hit
+			and not cast.inside
+			and not cast.normal.is_zero_approx()
+			and cast.normal.angle_to(Vector3.UP) <= floor_angle
+		)
 	for pair in PAIR_PREFERENCE:
 		if matrix.valid[pair.x] and matrix.valid[pair.y]:
 			matrix.choice = Choice.DIAGONAL_PAIR if is_diagonal(pair.x) else Choice.ORTHOGONAL_PAIR

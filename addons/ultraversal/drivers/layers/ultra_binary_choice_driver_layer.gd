@@ -28,7 +28,12 @@ extends UltraDriverLayerBase
 ## Chooses [member layer_b] ([code]true[/code]) or [member layer_a] for this user.
 func select(use_layer_b: bool, context: UltraDriverContext = null) -> void:
 	var resolved := resolve_context(context)
-	resolved.data_for(self)[&"selected"] = use_layer_b
+	var data := resolved.data_for(self)
+	var was: Variant = data.get(&"selected")
+	if was is bool and was == use_layer_b:
+		# Chosen again (a state may choose every frame): the drivers stay the same.
+		return
+	data[&"selected"] = use_layer_b
 	resolved.note_choice_changed()
 
 

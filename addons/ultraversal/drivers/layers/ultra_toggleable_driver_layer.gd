@@ -19,7 +19,12 @@ extends UltraDriverLayer
 ## Enables or disables the layer for this user.
 func set_enabled(enabled: bool, context: UltraDriverContext = null) -> void:
 	var resolved := resolve_context(context)
-	resolved.data_for(self)[&"enabled"] = enabled
+	var data := resolved.data_for(self)
+	var was: Variant = data.get(&"enabled")
+	if was is bool and was == enabled:
+		# Set again to what it is (a state may set it every frame): the drivers stay the same.
+		return
+	data[&"enabled"] = enabled
 	resolved.note_choice_changed()
 
 
