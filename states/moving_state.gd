@@ -219,7 +219,7 @@ func _animate(delta: float) -> void:
 	# While stopping the step in progress is finished at no less than the stopping step's pace.
 	var pace := maxf(speed, stopping_step_speed) if phase == Phase.STOPPING else speed
 	gait.advance_by_movement(pace, 1.0 if forward >= 0.0 else -1.0, delta)
-	_gait.animate_torso(animator)
+	_gait.animate_torso(animator, 0.0, delta)
 	animator.set_target(UltraAnimationChannels.Channel.CORE_LEAN, lean)
 	var body_y := body.global_position.y + body.velocity_v * delta
 	var frame := Transform3D(

@@ -99,6 +99,30 @@ func test_damping_curve_halves_the_distance_smoothness_times_a_second() -> void:
 	assert_almost_eq(damping.sample_damped(0.0, 0.0, 0.1, false), 1.0, 1e-5, "undamped")
 
 
+func test_damping_curves_are_followed_from_the_current_values_then_blended() -> void:
+	var walk := _animation(0.1)
+	var run := _animation(0.2)
+	walk.core_y_offset_curve = UltraDampingCurve.new()
+	walk.core_y_offset_curve.curve = _line(1.0, 1.0)
+	walk.core_y_offset_curve.smoothness = 10.0
+	run.core_y_offset_curve = UltraDampingCurve.new()
+	run.core_y_offset_curve.curve = _line(3.0, 3.0)
+	run.core_y_offset_curve.smoothness = 20.0
+	var gait := UltraGaitState.new()
+	var from := UltraGaitPose.new()
+	from.core_y_offset = 0.2
+	# Walk: lerp(0.2, 1, 1 − 2^(−0.1·10)) = 0.6; run: lerp(0.2, 3, 1 − 2^(−0.1·20)) = 2.3.
+	var walking := UltraGaitAnimation.sample_blend(walk, run, gait, 0.0, null, 0.1, from)
+	assert_almost_eq(walking.core_y_offset, 0.6, 1e-5, "walk alone, damped by its smoothness")
+	var half := UltraGaitAnimation.sample_blend(walk, run, gait, 0.5, null, 0.1, from)
+	assert_almost_eq(half.core_y_offset, lerpf(0.6, 2.3, 0.5), 1e-5, "each damped, then blended")
+	var undamped := UltraGaitAnimation.sample_blend(walk, run, gait, 0.5)
+	assert_almost_eq(undamped.core_y_offset, 2.0, 1e-5, "no delta: the curves' values")
+	walk.core_y_offset_curve.smoothness = 0.0
+	var snapped := UltraGaitAnimation.sample_blend(walk, run, gait, 0.0, null, 0.1, from)
+	assert_almost_eq(snapped.core_y_offset, 1.0, 1e-5, "smoothness 0: no damping")
+
+
 func test_editing_a_nested_curve_notifies_the_animation() -> void:
 	var animation := _animation(0.1)
 	watch_signals(animation)

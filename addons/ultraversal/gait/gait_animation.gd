@@ -91,12 +91,18 @@ func sample_pose(gait: UltraGaitState, into: UltraGaitPose = null) -> UltraGaitP
 
 ## The pose blended between [param walk] (weight 0) and [param run] (weight 1) at [param gait].
 ## [br]Either may be [code]null[/code] (the other is used alone). Reuses [param into] if given.
+## [br]With [param delta] > 0 and a [param from] pose (the channels' values now), the damping
+## curves (core offsets, spine twist) are followed rather than set, as the thesis' gait does: each
+## animation's value is [code]lerp(from, curve(offset), 1 − 2^(−Δt·λ))[/code] with its curve's
+## smoothness λ ([method UltraDampingCurve.sample_damped]), then walk and run are blended.
 static func sample_blend(
 	walk: UltraGaitAnimation,
 	run: UltraGaitAnimation,
 	gait: UltraGaitState,
 	weight: float,
-	into: UltraGaitPose = null
+	into: UltraGaitPose = null,
+	delta: float = 0.0,
+	from: UltraGaitPose = null
 ) -> UltraGaitPose:
 	var pose := into if into != null else UltraGaitPose.new()
 	if walk == null:
@@ -108,9 +114,20 @@ static func sample_blend(
 	var w := clampf(weight, 0.0, 1.0) if is_finite(weight) else 0.0
 	var c := gait.cycle
 	var p := gait.step_progress
-	pose.core_y_offset = _blend_damping(walk.core_y_offset_curve, run.core_y_offset_curve, p, w)
-	pose.core_x_offset = _blend_damping(walk.core_x_offset_curve, run.core_x_offset_curve, c, w)
-	pose.spine_twist = _blend_damping(walk.spine_twist_curve, run.spine_twist_curve, c, w)
+	if delta > 0.0 and from != null:
+		pose.core_y_offset = _blend_damped(
+			walk.core_y_offset_curve, run.core_y_offset_curve, p, w, from.core_y_offset, delta
+		)
+		pose.core_x_offset = _blend_damped(
+			walk.core_x_offset_curve, run.core_x_offset_curve, c, w, from.core_x_offset, delta
+		)
+		pose.spine_twist = _blend_damped(
+			walk.spine_twist_curve, run.spine_twist_curve, c, w, from.spine_twist, delta
+		)
+	else:
+		pose.core_y_offset = _blend_damping(walk.core_y_offset_curve, run.core_y_offset_curve, p, w)
+		pose.core_x_offset = _blend_damping(walk.core_x_offset_curve, run.core_x_offset_curve, c, w)
+		pose.spine_twist = _blend_damping(walk.spine_twist_curve, run.spine_twist_curve, c, w)
 	pose.core_tilt = lerpf(walk.core_tilt, run.core_tilt, w)
 	# Feet: the left foot's fore-aft place follows the cycle, the right mirrors it.
 	var half_step := gait.current_step_length * 0.5
@@ -158,6 +175,22 @@ static func _blend_damping(
 	if weight <= 0.0:
 		return va
 	var vb := 0.0 if b == null or b.curve == null else b.curve.sample(offset)
+	return vb if weight >= 1.0 else lerpf(va, vb, weight)
+
+
+# The thesis' damped blend: each damping curve followed from [param current], then blended.
+static func _blend_damped(
+	a: UltraDampingCurve,
+	b: UltraDampingCurve,
+	offset: float,
+	weight: float,
+	current: float,
+	delta: float
+) -> float:
+	var va := 0.0 if a == null else a.sample_damped(offset, current, delta)
+	if weight <= 0.0:
+		return va
+	var vb := 0.0 if b == null else b.sample_damped(offset, current, delta)
 	return vb if weight >= 1.0 else lerpf(va, vb, weight)
 
 

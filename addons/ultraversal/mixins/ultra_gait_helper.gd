@@ -13,7 +13,7 @@ extends UltraPlayerHelper
 ## state's physics process, before the animator runs (its post slot):
 ## [codeblock]
 ## gait.blend_weight = UltraGaitHelper.blend_for_speed(speed, walk.top_speed, run.top_speed)
-## gait.animate_torso(animator)
+## gait.animate_torso(animator, 0.0, delta)
 ## gait.animate_feet(animator, Vector2(left_ground_y, right_ground_y))
 ## gait.animate_hands(animator)
 ## [/codeblock]
@@ -39,6 +39,8 @@ var blend_weight := 0.0
 var pose := UltraGaitPose.new()
 
 var _gait_override: UltraGaitState
+# The channels' values the damping curves are followed from (animate_torso with a delta).
+var _from := UltraGaitPose.new()
 var _uses_host: UltraComponent
 var _uses: UltraUsesGaitStateHelper
 
@@ -75,9 +77,22 @@ func sample() -> UltraGaitPose:
 	)
 
 
-## Sets the core X/Y offset, tilt and spine twist targets from a new sample.
-func animate_torso(animator: UltraAnimatorHelper, extra_tilt: float = 0.0) -> void:
-	sample()
+## Sets the core X/Y offset, tilt and spine twist targets from a new sample. With [param delta]
+## > 0 the walk and run damping curves are followed from the channels' current values, each with
+## its own smoothness (see [method UltraGaitAnimation.sample_blend]); with 0 they are set.
+func animate_torso(
+	animator: UltraAnimatorHelper, extra_tilt: float = 0.0, delta: float = 0.0
+) -> void:
+	var channels := animator.get_channels() if delta > 0.0 else null
+	if channels != null:
+		_from.core_x_offset = channels.core_x_offset
+		_from.core_y_offset = channels.core_y_offset
+		_from.spine_twist = channels.spine_twist
+		UltraGaitAnimation.sample_blend(
+			walk_animation, run_animation, get_gait_state(), blend_weight, pose, delta, _from
+		)
+	else:
+		sample()
 	animator.set_target(UltraAnimationChannels.Channel.CORE_X_OFFSET, pose.core_x_offset)
 	animator.set_target(UltraAnimationChannels.Channel.CORE_Y_OFFSET, pose.core_y_offset)
 	animator.set_target(UltraAnimationChannels.Channel.CORE_TILT, pose.core_tilt + extra_tilt)
