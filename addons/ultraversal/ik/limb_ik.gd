@@ -18,7 +18,9 @@ extends RefCounted
 
 ## How the end bone's rotation is read: see [method end_rotation].
 enum EndMode {
-	## The value is the end bone's rotation in the limb's space (set by the state).
+	## The value is the end bone's rotation in the space the limb is solved in (the model's
+	## space; [UltraLimbAnimator] applies it on top of the bone's rest orientation), whatever the
+	## lower bone does.
 	GLOBAL,
 	## The end bone inherits the lower bone; the value is an extra local rotation.
 	LOCAL,
