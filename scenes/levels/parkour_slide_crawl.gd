@@ -1,5 +1,5 @@
 @tool
-extends Node3D
+extends UltraLevelSection
 ## A course section for sliding and crawling, in lanes that run forward (−Z) from its origin: a
 ## bar to slide under, a downhill ramp of ice and one of rough concrete, a vent to crawl
 ## through.
@@ -30,48 +30,14 @@ const CONCRETE_FRICTION := 1.0
 		if is_inside_tree():
 			rebuild()
 
-var _geometry: Node3D
-var _spawns: Node3D
 
-
-func _ready() -> void:
-	rebuild()
-
-
-## Throws the generated blocks away and builds the section again.
-func rebuild() -> void:
-	for node: Node in [_geometry, _spawns]:
-		if node != null and is_instance_valid(node):
-			remove_child(node)
-			node.queue_free()
-	_geometry = Node3D.new()
-	_geometry.name = "Geometry"
-	add_child(_geometry)
-	_spawns = Node3D.new()
-	_spawns.name = "Spawns"
-	add_child(_spawns)
+func _build() -> void:
 	if with_floor:
 		UltraLevelGeometry.flat_floor(_geometry, Vector2(24.0, 40.0), 0.0, Vector2(6.0, -10.0))
 	_build_bar(Vector3(0.0, 0.0, -8.0))
 	_build_ramp(Vector3(4.0, 0.0, 0.0), ICE_FRICTION, Color(0.7, 0.85, 0.95), "IceRamp")
 	_build_ramp(Vector3(8.0, 0.0, 0.0), CONCRETE_FRICTION, Color(0.5, 0.5, 0.48), "ConcreteRamp")
 	_build_vent(Vector3(12.0, 0.0, -3.0), 3.0)
-
-
-## The spawn point [param feature] ([code]"SlideBar"[/code], [code]"IceRamp"[/code],
-## [code]"ConcreteRamp"[/code], [code]"Vent"[/code]), global.
-func spawn_point(feature: String) -> Vector3:
-	var marker := get_node_or_null(NodePath("Spawns/" + feature)) as Marker3D
-	return global_position if marker == null else marker.global_position
-
-
-## Every spawn point's name.
-func spawn_names() -> PackedStringArray:
-	var names := PackedStringArray()
-	if _spawns != null:
-		for child in _spawns.get_children():
-			names.append(String(child.name))
-	return names
 
 
 ## A bar across a 3 m lane at [param at] (floor level), a run-up of 8 m before it.
@@ -88,7 +54,7 @@ func _build_bar(at: Vector3) -> void:
 			_geometry, BAR_CLEARANCE + 0.2, at + Vector3(side, 0.0, 0.0), Vector2(0.2, 0.3)
 		)
 	bar.name = "SlideBar"
-	_add_feature("SlideBar", "slide under 0.9 m", at + Vector3(0.0, 0.0, 8.0))
+	add_feature("SlideBar", "slide under 0.9 m", at + Vector3(0.0, 0.0, 8.0))
 
 
 ## A platform [constant RAMP_HEIGHT] high at [param at] and a ramp down from it towards −Z,
@@ -111,7 +77,7 @@ func _build_ramp(at: Vector3, friction: float, color: Color, feature: String) ->
 	ramp.name = feature
 	ramp.physics_material_override = material
 	var text := "%s ramp (friction %.2f)" % ["ice" if friction < 0.5 else "concrete", friction]
-	_add_feature(feature, text, at + Vector3(0.0, RAMP_HEIGHT, 5.0))
+	add_feature(feature, text, at + Vector3(0.0, RAMP_HEIGHT, 5.0))
 
 
 ## A vent [constant VENT_CLEARANCE] high, 1 m wide and [param length] long from [param at]
@@ -124,18 +90,4 @@ func _build_vent(at: Vector3, length: float) -> void:
 		)
 	var top := UltraLevelGeometry.ceiling(_geometry, VENT_CLEARANCE, middle, Vector2(1.8, length))
 	top.name = "Vent"
-	_add_feature("Vent", "crawl (0.6 m)", at + Vector3(0.0, 0.0, 2.0))
-
-
-func _add_feature(feature: String, text: String, spawn: Vector3) -> void:
-	var marker := Marker3D.new()
-	marker.name = feature
-	marker.position = spawn
-	_spawns.add_child(marker)
-	var label := Label3D.new()
-	label.name = feature + "Label"
-	label.text = text
-	label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
-	label.pixel_size = 0.01
-	label.position = spawn + Vector3(0.0, 2.2, -0.5)
-	_geometry.add_child(label)
+	add_feature("Vent", "crawl (0.6 m)", at + Vector3(0.0, 0.0, 2.0))

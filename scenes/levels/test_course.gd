@@ -1,5 +1,5 @@
 @tool
-extends Node3D
+extends UltraLevelSection
 ## The test course: every kind of ground the parkour states must handle, side by side in lanes
 ## that run forward (−Z) from a start line at z = 0.
 ##
@@ -33,28 +33,10 @@ const FEATURE_Z := -3.0
 		if is_inside_tree():
 			rebuild()
 
-var _geometry: Node3D
-var _spawns: Node3D
 
-
-func _ready() -> void:
-	rebuild()
-
-
-## Throws the generated blocks away and builds the course again.
-func rebuild() -> void:
-	for node: Node in [_geometry, _spawns]:
-		if node != null and is_instance_valid(node):
-			remove_child(node)
-			node.queue_free()
-	_geometry = Node3D.new()
-	_geometry.name = "Geometry"
-	add_child(_geometry)
-	_spawns = Node3D.new()
-	_spawns.name = "Spawns"
-	add_child(_spawns)
+func _build() -> void:
 	UltraLevelGeometry.flat_floor(_geometry, Vector2(80.0, 80.0))
-	_add_spawn("Start", Vector3.ZERO)
+	add_spawn("Start", Vector3.ZERO)
 	_build_slopes()
 	_build_steps()
 	_build_stairs()
@@ -64,24 +46,9 @@ func rebuild() -> void:
 	_build_drops()
 
 
-## The spawn point [param feature] (for example [code]"Slope20"[/code], [code]"Drop3"[/code]).
-func spawn_point(feature: String) -> Vector3:
-	var marker := get_node_or_null(NodePath("Spawns/" + feature)) as Marker3D
-	return Vector3.ZERO if marker == null else marker.global_position
-
-
 ## The scripted tour of `make play` / `tools/tour.gd`: one overview picture.
 func tour_steps() -> Array[Dictionary]:
 	return [{"wait": 5}, {"shot": "overview"}]
-
-
-## Every spawn point's name.
-func spawn_names() -> PackedStringArray:
-	var names := PackedStringArray()
-	if _spawns != null:
-		for child in _spawns.get_children():
-			names.append(String(child.name))
-	return names
 
 
 func _build_slopes() -> void:
@@ -89,7 +56,7 @@ func _build_slopes() -> void:
 		var angle := SLOPE_ANGLES[i]
 		var x := -15.0 + 3.0 * i
 		UltraLevelGeometry.slope(_geometry, angle, Vector3(x, 0.0, FEATURE_Z), 7.0, 2.5)
-		_add_feature("Slope%d" % roundi(angle), "%d°" % roundi(angle), Vector3(x, 0.0, -1.0))
+		add_feature("Slope%d" % roundi(angle), "%d°" % roundi(angle), Vector3(x, 0.0, -1.0))
 
 
 func _build_steps() -> void:
@@ -98,7 +65,7 @@ func _build_steps() -> void:
 		var z := FEATURE_Z - 0.5 - 3.0 * i
 		UltraLevelGeometry.step(_geometry, height, Vector3(-3.0, 0.0, z), Vector2(2.0, 1.0))
 		var label := "Step%dcm" % roundi(height * 100.0)
-		_add_feature(label, "%d cm" % roundi(height * 100.0), Vector3(-3.0, 0.0, z + 1.5))
+		add_feature(label, "%d cm" % roundi(height * 100.0), Vector3(-3.0, 0.0, z + 1.5))
 
 
 func _build_stairs() -> void:
@@ -109,7 +76,7 @@ func _build_stairs() -> void:
 	var top := rise * count
 	var landing_z := FEATURE_Z - run * count - 1.5
 	UltraLevelGeometry.step(_geometry, top, Vector3(3.0, 0.0, landing_z), Vector2(2.0, 3.0))
-	_add_feature("Staircase", "stairs", Vector3(3.0, 0.0, -1.0))
+	add_feature("Staircase", "stairs", Vector3(3.0, 0.0, -1.0))
 
 
 func _build_beam() -> void:
@@ -129,7 +96,7 @@ func _build_beam() -> void:
 		var post_height := BEAM_HEIGHT - BEAM_WIDTH
 		UltraLevelGeometry.step(_geometry, post_height, Vector3(6.0, 0.0, z), Vector2(0.1, 0.1))
 	UltraLevelGeometry.step(_geometry, BEAM_HEIGHT, Vector3(6.0, 0.0, FEATURE_Z + 0.5))
-	_add_feature("Beam", "beam", Vector3(6.0, BEAM_HEIGHT, FEATURE_Z + 0.5))
+	add_feature("Beam", "beam", Vector3(6.0, BEAM_HEIGHT, FEATURE_Z + 0.5))
 
 
 func _build_rubble() -> void:
@@ -159,7 +126,7 @@ func _build_rubble() -> void:
 		UltraLevelGeometry.box(
 			rubble, size, Transform3D(basis, at), Color(0.5, 0.47, 0.42), "Stone%d" % i
 		)
-	_add_feature("Rubble", "rubble", Vector3(9.0, 0.0, -1.0))
+	add_feature("Rubble", "rubble", Vector3(9.0, 0.0, -1.0))
 
 
 func _build_ceiling() -> void:
@@ -171,7 +138,7 @@ func _build_ceiling() -> void:
 		UltraLevelGeometry.step(
 			_geometry, CEILING_CLEARANCE, base + Vector3(side, 0.0, 0.0), wall_size
 		)
-	_add_feature("LowCeiling", "1.2 m", Vector3(12.0, 0.0, -1.0))
+	add_feature("LowCeiling", "1.2 m", Vector3(12.0, 0.0, -1.0))
 
 
 func _build_drops() -> void:
@@ -181,22 +148,4 @@ func _build_drops() -> void:
 		var base := Vector3(x, 0.0, FEATURE_Z - 1.5)
 		var tower := UltraLevelGeometry.step(_geometry, height, base, Vector2(3.0, 3.0))
 		tower.name = "Drop%dm" % roundi(height)
-		_add_feature("Drop%d" % roundi(height), "%d m" % roundi(height), base + Vector3.UP * height)
-
-
-func _add_feature(feature: String, text: String, spawn: Vector3) -> void:
-	_add_spawn(feature, spawn)
-	var label := Label3D.new()
-	label.name = feature + "Label"
-	label.text = text
-	label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
-	label.pixel_size = 0.01
-	label.position = spawn + Vector3(0.0, 2.2, -0.5)
-	_geometry.add_child(label)
-
-
-func _add_spawn(feature: String, at: Vector3) -> void:
-	var marker := Marker3D.new()
-	marker.name = feature
-	marker.position = at
-	_spawns.add_child(marker)
+		add_feature("Drop%d" % roundi(height), "%d m" % roundi(height), base + Vector3.UP * height)
