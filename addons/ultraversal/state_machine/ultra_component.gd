@@ -15,6 +15,12 @@ extends Node
 ## Override the [code]_component_*[/code], [method UltraState._enter]/[method UltraState._exit] and
 ## [method UltraAbility._enabled]/[method UltraAbility._disabled] virtuals, not [method Node._ready]
 ## or [method Node._physics_process]: the base class owns those to run the slots.
+## [br][br]Only what has work to do is called: the engine processes a component every (physics)
+## frame only when its script overrides [method _component_process]
+## ([method _component_physics_process]) or a hook waits for that event, and a helper is hooked
+## only into the slots its script fills in ([method processes_event],
+## [method UltraComponentHelper.fills_slot]). A dozen abilities that each check one condition
+## per physics frame cost no idle process calls.
 ## [br][br]Components are [code]@tool[/code] so that a wrong tree shows a warning in the editor; the
 ## base class keeps every handler from running in the editor, so a subclass may be
 ## [code]@tool[/code] too without guarding its own code.
