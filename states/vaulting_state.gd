@@ -7,13 +7,26 @@ extends ParkourState
 ## On enter the start (the body's position) and the end
 ## ([method ParkourVaultData.end_position]) are fixed and the hands' channels are aimed at the
 ## found places. For the TimeDuration helper's duration the body is placed directly (no Physics
-## helper: the thesis' hybrid movement) at [code]lerp(start, end, progress)[/code]. Then a
+## helper: the thesis' hybrid movement) on a path over the obstacle ([method path_point]):
+## horizontally the thesis' [code]lerp(start, end, progress)[/code]; vertically it rises (easing
+## out) to [member hands_clearance] above the hands' plane by the time the body's front reaches
+## the hands, then glides to the end — so the body never passes through the obstacle's near edge
+## and never climbs higher than it must (the shoulders stay within reach of the hands). Then a
 ## motion cast below the end decides: no room (the obstacle is deep) → Crouching on it; room →
 ## Falling beyond it.
 
 @export_group("Vault")
 ## The resource the Vault ability filled (the same one).
 @export var vault_data: ParkourVaultData
+@export_group("Path")
+## How far the body reaches ahead of its origin, metres (its collider's radius plus the hand
+## rays' spacing, as the hands may be that far beyond the near edge): the rise ends where this
+## reach gets to the hands.
+@export_range(0.0, 1.0, 0.01, "or_greater", "suffix:m") var body_reach := 0.4
+## How high above the hands' plane the feet are when the rise ends, metres.
+@export_range(0.0, 0.5, 0.01, "or_greater", "suffix:m") var hands_clearance := 0.1
+## The least share of the vault the rise takes (when the body starts already over the hands).
+@export_range(0.05, 1.0, 0.01) var min_rise_share := 0.15
 @export_group("Landing check")
 ## The shape swept down from the end to look for ground under it.
 @export var landing_check_shape: Shape3D
@@ -28,6 +41,10 @@ extends ParkourState
 var start_position := Vector3.ZERO
 ## Where the vault ends (feet, global).
 var end_position := Vector3.ZERO
+## The share of the vault spent rising (see [method rise_share]).
+var rise_end := 1.0
+## The feet's height when the rise ends (global y): [member hands_clearance] above the hands.
+var rise_height := 0.0
 
 
 func _enter() -> void:
@@ -37,13 +54,18 @@ func _enter() -> void:
 	if not end_position.is_finite():
 		end_position = start_position
 	body.velocity = Vector3.ZERO
+	rise_end = 1.0
+	rise_height = end_position.y
+	if vault_data != null:
+		var hands := vault_data.hands_center()
+		rise_end = rise_share(start_position, end_position, hands, body_reach, min_rise_share)
+		rise_height = hands.y + hands_clearance
 	_plant_hands()
 
 
 func _component_physics_process(delta: float) -> void:
 	var body := player
-	# The thesis: the position is lerped from start to end by the elapsed share of the duration.
-	var target := start_position.lerp(end_position, progress)
+	var target := path_point(start_position, end_position, rise_height, rise_end, progress)
 	body.velocity = (target - body.global_position) / delta if delta > 0.0 else Vector3.ZERO
 	body.global_position = target
 	_plant_hands()
@@ -58,6 +80,38 @@ func _component_physics_process(delta: float) -> void:
 		else:
 			body.velocity = Vector3.ZERO
 			queue_state_switch(ParkourCrouching)
+
+
+## The body's place (feet, global) at [param p] (0 → 1) of a vault from [param start] to
+## [param end]. Horizontally the thesis' path, [code]lerp(start, end, p)[/code]; vertically a
+## rise to [param rise_y] over the first [param rise_share] of the vault, easing out
+## ([code]y = lerp(start.y, rise_y, 1 − (1 − p/r)²)[/code], r = rise_share), then a straight
+## glide [code]lerp(rise_y, end.y, (p − r)/(1 − r))[/code] to the end.
+static func path_point(
+	start: Vector3, end: Vector3, rise_y: float, rise_share: float, p: float
+) -> Vector3:
+	var point := start.lerp(end, p)
+	if rise_share >= 1.0 or p < rise_share:
+		var t := 1.0 - p / rise_share if rise_share > 0.0 else 0.0
+		point.y = lerpf(start.y, rise_y if rise_share < 1.0 else end.y, 1.0 - t * t)
+	else:
+		point.y = lerpf(rise_y, end.y, (p - rise_share) / (1.0 - rise_share))
+	return point
+
+
+## The share of a vault from [param start] to [param end] at which the body's front,
+## [param reach] metres ahead of its origin, gets to [param hands] (their centre, on the
+## obstacle's near edge): [code](distance to the hands along the vault − reach) / length[/code],
+## at least [param min_share] and at most 1.
+static func rise_share(
+	start: Vector3, end: Vector3, hands: Vector3, reach: float, min_share: float
+) -> float:
+	var run := Vector2(end.x - start.x, end.z - start.z)
+	var length := run.length()
+	if length < 0.001:
+		return 1.0
+	var to_hands := Vector2(hands.x - start.x, hands.z - start.z).dot(run / length)
+	return clampf((to_hands - reach) / length, minf(min_share, 1.0), 1.0)
 
 
 ## Whether there is nothing under the body's end position (a motion cast down, recorded as
@@ -79,6 +133,7 @@ func has_room_below() -> bool:
 func get_debug_text() -> Array[String]:
 	var lines := super()
 	lines.append("vault %s → %s" % [start_position, end_position])
+	lines.append("rise to y %.2f by %.0f%%" % [rise_height, rise_end * 100.0])
 	return lines
 
 

@@ -196,11 +196,15 @@ func _save_vault_and_roll() -> int:
 
 func _vaulting() -> UltraDriverLayer:
 	var base := _layer("Vaulting")
-	base.core_y_offset = _f([_tc(_curve([[0.0, -0.1], [0.4, -0.35], [1.0, -0.45]]))])
+	# The state lifts the body over the hands' plane early (its path rises, then glides): the core
+	# sinks and the torso leans over the hands to keep them within reach; the feet tuck, the legs
+	# clear the top.
+	var core_y := [[0.0, -0.1], [0.3, -0.5], [0.6, -0.6], [1.0, -0.6]]
+	base.core_y_offset = _f([_tc(_curve(core_y))])
 	base.core_z_offset = _fti_f(_f([_tc(_curve([[0.0, 0.0], [0.5, -0.15], [1.0, 0.05]]))]))
-	base.core_tilt = _f([_tc(_curve([[0.0, -15.0], [0.45, -40.0], [1.0, -15.0]])), _to_rad()])
+	base.core_tilt = _f([_tc(_curve([[0.0, -15.0], [0.45, -70.0], [1.0, -15.0]])), _to_rad()])
 	base.spine_curl = _f([_tc(_curve([[0.0, -20.0], [0.5, -45.0], [1.0, -30.0]])), _to_rad()])
-	var feet_y := [[0.0, 0.15], [0.5, 0.45], [1.0, 0.1]]
+	var feet_y := [[0.0, 0.15], [0.5, 0.3], [1.0, 0.05]]
 	var feet_z := [[0.0, 0.15], [0.5, 0.0], [1.0, -0.2]]
 	base.left_foot_position = _fti(_ls(_v([_tc_v(-0.12, feet_y, feet_z)])), 0.05)
 	base.right_foot_position = _fti(_ls(_v([_tc_v(0.12, feet_y, feet_z)])), 0.05)

@@ -102,6 +102,33 @@ func collider_top() -> float:
 	return top
 
 
+## How deep the player's enabled collision shapes overlap [param body] now, metres (the longest
+## contact-pair distance of a shape query; 0 when they do not touch).
+func overlap_depth(body: CollisionObject3D) -> float:
+	var space := player.get_world_3d().direct_space_state
+	var deepest := 0.0
+	for owner_id in player.get_shape_owners():
+		if player.is_shape_owner_disabled(owner_id):
+			continue
+		var at := player.global_transform * player.shape_owner_get_transform(owner_id)
+		for i in player.shape_owner_get_shape_count(owner_id):
+			var query := PhysicsShapeQueryParameters3D.new()
+			query.shape = player.shape_owner_get_shape(owner_id, i)
+			query.transform = at
+			query.collision_mask = body.collision_layer
+			var others: Array[RID] = []
+			for hit: Dictionary in space.intersect_shape(query, 32):
+				var rid: RID = hit["rid"]
+				if rid != body.get_rid():
+					others.append(rid)
+			others.append(player.get_rid())
+			query.exclude = others
+			var points := space.collide_shape(query, 32)
+			for k in range(0, points.size() - 1, 2):
+				deepest = maxf(deepest, points[k].distance_to(points[k + 1]))
+	return deepest
+
+
 ## Asserts no component of the player holds a NaN: position, velocity, channels.
 func assert_all_finite(message: String = "") -> void:
 	assert_true(player.global_position.is_finite(), _join(message, "position finite"))

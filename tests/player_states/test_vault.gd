@@ -4,8 +4,13 @@ extends PlayerStatesTest
 ## Where the obstacles' near face is (the player starts at the origin looking along −Z).
 const EDGE_Z := -1.4
 
+## The vault's collider radius (the crouched capsule's), metres.
+const COLLIDER_RADIUS := 0.3
+
 ## The casts of every physics frame, collected while a test watches.
 var frame_casts: Array[UltraCastRecord] = []
+## Points along both legs' thigh and shin bones at the last skeleton update (global).
+var leg_points: Array[Vector3] = []
 
 
 func before_each() -> void:
@@ -57,6 +62,113 @@ func test_vaults_over_a_thin_1_m_wall_and_falls_beyond_it() -> void:
 	assert_almost_eq(player.global_position.y, 0.0, 0.05, "back on the floor")
 	assert_all_finite()
 	assert_no_engine_errors()
+
+
+## Steps a run-up and jump at [param box] and, at every frame of the vault, checks that the body
+## goes over it: the collider does not overlap it, the feet (the origin) are above its top
+## whenever the collider's footprint is over it, the legs' bones are outside it. Returns the feet
+## at the vault's last frame.
+func _vault_over(box: StaticBody3D, after_frames: int) -> Vector3:
+	var size := ((box.get_node("Collision") as CollisionShape3D).shape as BoxShape3D).size
+	var bounds := AABB(box.global_position - size * 0.5, size)
+	var footprint := Rect2(
+		bounds.position.x - COLLIDER_RADIUS,
+		bounds.position.z - COLLIDER_RADIUS,
+		size.x + 2.0 * COLLIDER_RADIUS,
+		size.z + 2.0 * COLLIDER_RADIUS
+	)
+	var skeleton := player.player_model.skeleton
+	skeleton.skeleton_updated.connect(_capture_legs.bind(skeleton))
+	hold(&"move_forward")
+	await step_physics(14)
+	tap(&"jump")
+	var last := Vector3.INF
+	var frames := 0
+	for i in after_frames:
+		await step_physics()
+		if state() != "Vaulting":
+			continue
+		frames += 1
+		last = player.global_position
+		var at := "at %s (frame %d of the vault)" % [last, frames]
+		assert_lt(overlap_depth(box), 0.005, "the collider does not overlap the box " + at)
+		if footprint.has_point(Vector2(last.x, last.z)):
+			assert_gt(last.y, bounds.end.y - 0.005, "the feet are above the top " + at)
+		for point in leg_points:
+			assert_false(bounds.has_point(point), "a leg is inside the box %s %s" % [point, at])
+	release_all()
+	assert_gt(frames, 10, "vaults for its duration: %s" % [states])
+	return last
+
+
+func _capture_legs(skeleton: Skeleton3D) -> void:
+	leg_points.clear()
+	for side: String in ["L", "R"]:
+		var chain: Array[Vector3] = []
+		for bone_name: String in ["Thigh.", "Shin.", "Foot."]:
+			var bone := skeleton.find_bone(bone_name + side)
+			chain.append(skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin)
+		for k in 2:
+			for step in 9:
+				leg_points.append(chain[k].lerp(chain[k + 1], step / 8.0))
+
+
+func test_the_body_rises_over_a_deep_box_and_ends_crouched_on_it() -> void:
+	level.add_floor()
+	var box := level.add_box(Vector3(2, 1, 1.5), Vector3(0, 0.5, EDGE_Z - 0.75))
+	await spawn(Vector3.ZERO)
+	var last := await _vault_over(box, 70)
+	var data := (player.get_node("Abilities/Vault") as ParkourVault).vault_data
+	assert_vector3_near(last, data.end_position(), 0.001, "the vault ends where it is aimed")
+	assert_true(went_through(["Jumping", "Vaulting", "Crouching"]), "crouches: %s" % [states])
+	assert_almost_eq(player.global_position.y, 1.0, 0.05, "on the box's top")
+	assert_no_engine_errors()
+
+
+func test_the_body_rises_over_a_thin_wall_and_falls_beyond_it() -> void:
+	level.add_floor()
+	var wall := level.add_box(Vector3(2, 1, 0.2), Vector3(0, 0.5, EDGE_Z - 0.1))
+	await spawn(Vector3.ZERO)
+	var last := await _vault_over(wall, 120)
+	var data := (player.get_node("Abilities/Vault") as ParkourVault).vault_data
+	assert_vector3_near(last, data.end_position(), 0.001, "the vault ends where it is aimed")
+	assert_true(went_through(["Jumping", "Vaulting", "Falling"]), "falls: %s" % [states])
+	assert_lt(player.global_position.z, EDGE_Z - 0.2 - 0.3, "beyond the wall")
+	assert_almost_eq(player.global_position.y, 0.0, 0.05, "back on the floor")
+	assert_no_engine_errors()
+
+
+func test_path_rises_easing_out_then_glides_to_the_end() -> void:
+	var start := Vector3(0.0, 0.0, 0.0)
+	var end := Vector3(0.0, 1.0, -2.0)
+	# Rise to 1.2 over the first half: y = 1.2·(1 − (1 − p/0.5)²); then 1.2 → 1.0 linearly.
+	assert_vector3_near(ParkourVaulting.path_point(start, end, 1.2, 0.5, 0.0), start, 1e-6)
+	assert_vector3_near(
+		ParkourVaulting.path_point(start, end, 1.2, 0.5, 0.25), Vector3(0.0, 0.9, -0.5), 1e-6
+	)
+	assert_vector3_near(
+		ParkourVaulting.path_point(start, end, 1.2, 0.5, 0.5), Vector3(0.0, 1.2, -1.0), 1e-6
+	)
+	assert_vector3_near(
+		ParkourVaulting.path_point(start, end, 1.2, 0.5, 0.75), Vector3(0.0, 1.1, -1.5), 1e-6
+	)
+	assert_vector3_near(ParkourVaulting.path_point(start, end, 1.2, 0.5, 1.0), end, 1e-6)
+	# A rise over the whole vault eases out to the end.
+	assert_vector3_near(
+		ParkourVaulting.path_point(start, end, 1.2, 1.0, 0.5), Vector3(0.0, 0.75, -1.0), 1e-6
+	)
+
+
+func test_rise_ends_where_the_body_reaches_the_hands() -> void:
+	var start := Vector3(0.0, 0.0, 0.0)
+	var end := Vector3(0.0, 1.0, -2.0)
+	var hands := Vector3(0.0, 1.0, -1.0)
+	# (1 m to the hands − 0.4 m reach) / 2 m.
+	assert_almost_eq(ParkourVaulting.rise_share(start, end, hands, 0.4, 0.15), 0.3, 1e-6)
+	# Already over the hands: the least share.
+	assert_almost_eq(ParkourVaulting.rise_share(start, end, hands, 1.2, 0.15), 0.15, 1e-6)
+	# No horizontal run: one rise over the whole vault.
+	assert_almost_eq(ParkourVaulting.rise_share(start, start, hands, 0.4, 0.15), 1.0, 1e-6)
 
 
 func test_hands_are_planted_on_the_top() -> void:
