@@ -91,6 +91,9 @@ class SuspendedLimbData:
 @export var snap_y_offset_curve: Curve
 ## Height of the ankle above the floor, metres (added to the feet's targets).
 @export_range(0.0, 0.3, 0.005, "suffix:m") var ankle_height := 0.08
+## Height of the wrist above the floor, metres (added to the hands' targets: the palm's
+## thickness).
+@export_range(0.0, 0.3, 0.005, "suffix:m") var wrist_height := 0.03
 @export_group("Floor")
 ## Where a limb's floor ray starts, metres above the body's origin.
 @export_range(0.0, 1.0, 0.01, "suffix:m") var ray_up := 0.35
@@ -256,11 +259,12 @@ func _animate() -> void:
 	animator.set_target(
 		UltraAnimationChannels.Channel.RIGHT_FOOT_POSITION, extremity_of(Limb.RIGHT_LEG) + lift
 	)
+	var palm := Vector3.UP * wrist_height
 	animator.set_target(
-		UltraAnimationChannels.Channel.LEFT_HAND_POSITION, extremity_of(Limb.LEFT_ARM)
+		UltraAnimationChannels.Channel.LEFT_HAND_POSITION, extremity_of(Limb.LEFT_ARM) + palm
 	)
 	animator.set_target(
-		UltraAnimationChannels.Channel.RIGHT_HAND_POSITION, extremity_of(Limb.RIGHT_ARM)
+		UltraAnimationChannels.Channel.RIGHT_HAND_POSITION, extremity_of(Limb.RIGHT_ARM) + palm
 	)
 
 

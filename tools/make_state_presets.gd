@@ -291,8 +291,10 @@ func _crawling() -> UltraDriverLayerSet:
 	base.right_foot_position = _fti(UltraVector3CodeControlledDriver.new())
 	base.left_knee_y_rotation = _f([_angle(-30), _angle_damp()])
 	base.right_knee_y_rotation = _f([_angle(30), _angle_damp()])
-	base.left_hand_position = _ls(_v([_const_v(Vector3(-0.225, 0.95, 0)), _damp_v(10)]))
-	base.right_hand_position = _ls(_v([_const_v(Vector3(0.25, 0.95, -0.055)), _damp_v(10)]))
+	# The hands, like the feet, go where the state puts them (planted on the floor or mid-step),
+	# blended in from the entry pose over the fixed time.
+	base.left_hand_position = _fti(UltraVector3CodeControlledDriver.new())
+	base.right_hand_position = _fti(UltraVector3CodeControlledDriver.new())
 	base.left_elbow_y_rotation = _f([_angle(5), _angle_damp()])
 	base.right_elbow_y_rotation = _f([_angle(-5), _angle_damp()])
 	return _layer_set("Crawling", [base])

@@ -11,6 +11,8 @@ var player: ParkourPlayer
 var states: Array[String] = []
 ## The feet bones' global positions at the last skeleton update (x: left, y: right).
 var feet: Array[Vector3] = [Vector3.ZERO, Vector3.ZERO]
+## The hand (wrist) bones' global positions at the last skeleton update (x: left, y: right).
+var hands: Array[Vector3] = [Vector3.ZERO, Vector3.ZERO]
 ## How many skeleton updates ran since the spawn.
 var skeleton_updates := 0
 
@@ -38,7 +40,7 @@ func spawn(at: Vector3, frames: int = 10, look_yaw: float = 0.0) -> ParkourPlaye
 	player.body_y_rotation = look_yaw
 	level.add_child(player)
 	var skeleton := player.player_model.skeleton
-	skeleton.skeleton_updated.connect(_capture_feet.bind(skeleton))
+	skeleton.skeleton_updated.connect(_capture_extremities.bind(skeleton))
 	await step_physics(frames)
 	return player
 
@@ -81,11 +83,13 @@ func floor_under(at: Vector3) -> float:
 	return point.y
 
 
-func _capture_feet(skeleton: Skeleton3D) -> void:
+func _capture_extremities(skeleton: Skeleton3D) -> void:
 	skeleton_updates += 1
 	for i in 2:
 		var bone := skeleton.find_bone("Foot.L" if i == 0 else "Foot.R")
 		feet[i] = skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin
+		bone = skeleton.find_bone("Hand.L" if i == 0 else "Hand.R")
+		hands[i] = skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin
 
 
 ## The highest point of the player's enabled collision shapes, metres above its origin.

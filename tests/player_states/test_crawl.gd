@@ -40,6 +40,50 @@ func test_crouch_and_movement_crawls_and_the_limbs_step() -> void:
 	assert_no_engine_errors()
 
 
+func test_the_hands_are_planted_on_the_floor_while_crawling() -> void:
+	level.add_floor()
+	await spawn(Vector3.ZERO)
+	hold(&"crouch")
+	hold(&"move_forward")
+	await until_state("Crawling", 10)
+	# Past the entry: the torso lowering and the arms' first steps (both start on their spots and
+	# must move at once, so one waits for the other and ends out of reach for a moment).
+	await step_physics(60)
+	var crawl := _crawling()
+	var channels := UltraAnimationChannels.for_node(player)
+	var arms: Array[ParkourCrawling.Limb] = [
+		ParkourCrawling.Limb.LEFT_ARM, ParkourCrawling.Limb.RIGHT_ARM
+	]
+	var planted := 0
+	var farthest_wrist := 0.0
+	var previous: Array[Vector3] = [channels.left_hand_position, channels.right_hand_position]
+	for i in 90:
+		await step_physics(1)
+		for side in 2:
+			var limb := arms[side]
+			var hand := channels.left_hand_position if side == 0 else channels.right_hand_position
+			var above := hand.y - floor_under(hand)
+			if crawl.is_grounded(limb):
+				planted += 1
+				assert_almost_eq(above, crawl.wrist_height, 0.02, "a planted hand is on the floor")
+				var place := crawl.extremity_of(limb)
+				assert_lt(
+					Vector2(hand.x - place.x, hand.z - place.z).length(),
+					0.01,
+					"the hand's channel is the limb's place"
+				)
+			else:
+				assert_lt(above, 0.15, "a stepping hand stays low")
+			# The skeleton shows the previous frame's channels.
+			farthest_wrist = maxf(farthest_wrist, hands[side].distance_to(previous[side]))
+			previous[side] = hand
+	assert_gt(planted, 90, "planted hands were checked")
+	assert_lt(farthest_wrist, 0.02, "the arms reach the hands' places")
+	assert_eq(state(), "Crawling", "still crawling")
+	assert_all_finite()
+	assert_no_engine_errors()
+
+
 func test_a_limb_moves_only_when_its_neighbours_are_planted() -> void:
 	level.add_floor()
 	await spawn(Vector3.ZERO)
