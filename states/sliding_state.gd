@@ -12,8 +12,8 @@ extends ParkourState
 ## highest contact above the previous position (by more than ledge_tolerance) → Crouching
 ## else: body y = highest contact; friction = the surface's PhysicsMaterial friction
 ## slope = π/2 − DOWN.angle_to(previous_position → position)      (positive: downhill)
-## slope > maintain_speed_slope_angle: v = damp(v, dir × min(top_speed / friction, max_speed),
-## speed_up_smoothness)
+## slope > maintain_speed_slope_angle:
+##     v = damp(v, dir × min(top_speed / friction, max_speed × cos(slope)), speed_up_smoothness)
 ## else: factor = max(0, inverse_lerp(maintain_speed_slope_angle, 0, slope)) × friction
 ##       v = v.move_toward(0, horizontal_velocity_damping × factor × Δt)
 ## |v| < stop_velocity_threshold (after min_duration) → Crouching, |v| limited to
@@ -32,8 +32,9 @@ extends ParkourState
 @export_range(0.0, 5.0, 0.01, "or_greater", "suffix:m/s") var stop_velocity_threshold := 1.0
 ## The speed a slide reaches down a slope at friction 1, m/s (divided by the friction).
 @export_range(0.0, 30.0, 0.1, "or_greater", "suffix:m/s") var top_speed := 7.0
-## The fastest a slide may go, m/s: the thesis' top_speed / friction has no bound on ice (a
-## friction of 0.05 asks for 20 × the top speed), so the target is capped here.
+## The fastest a slide may go, m/s along its motion: the thesis' top_speed / friction has no
+## bound on ice (a friction of 0.05 asks for 20 × the top speed), so the horizontal target is
+## capped at [code]max_speed × cos(slope)[/code] (the body also moves down the slope).
 @export_range(0.0, 40.0, 0.1, "or_greater", "suffix:m/s") var max_speed := 12.0
 ## λ of the speed-up towards the top speed down a slope: halvings per second.
 @export_range(0.0, 30.0, 0.01, "or_greater", "suffix:1/s") var speed_up_smoothness := 1.5
@@ -117,7 +118,7 @@ func _component_physics_process(delta: float) -> void:
 	next.y = highest.point.y
 	slope_angle = motion_slope(previous, next)
 	if slope_angle > maintain_speed_slope_angle:
-		var target := minf(top_speed / friction, max_speed)
+		var target := minf(top_speed / friction, max_speed * cos(slope_angle))
 		v = damp_vector2(v, direction * target, speed_up_smoothness, delta)
 	else:
 		var factor := maxf(0.0, inverse_lerp(maintain_speed_slope_angle, 0.0, slope_angle))

@@ -99,6 +99,69 @@ func test_a_slide_keeps_its_speed_downhill() -> void:
 	assert_no_engine_errors()
 
 
+## A frictionless (PhysicsMaterial friction 0) slope of [param angle] degrees down towards −Z
+## from a platform [param height] high (z 0 → 14), down to the ground; returns the slope's body.
+func _frictionless_slope(angle: float, height: float) -> StaticBody3D:
+	var material := PhysicsMaterial.new()
+	material.friction = 0.0
+	level.add_floor(Vector2(20, 200), 0.0)
+	var top := level.add_box(Vector3(4.0, height, 14.0), Vector3(0.0, height * 0.5, 7.0))
+	top.physics_material_override = material
+	var length := height / sin(deg_to_rad(angle))
+	var slope := level.add_slope(-angle, Vector3(0.0, height, 0.0), length, 4.0)
+	slope.physics_material_override = material
+	return slope
+
+
+## Runs to z 0.3 (a slope's top edge) and slides down; steps until the slide ends or the feet
+## are below [param bottom_y]; returns [max horizontal speed, max speed along the motion,
+## horizontal speed at the entry, horizontal speed at the end, frames on the slope].
+func _slide_down(bottom_y: float, max_frames: int) -> Array[float]:
+	await _run_and_slide(0.3)
+	var entry := player.velocity_h.length()
+	var fastest := 0.0
+	var fastest_motion := 0.0
+	var last := player.global_position
+	var frames := 0
+	for i in max_frames:
+		await step_physics()
+		if state() != "Sliding" or player.global_position.y < bottom_y:
+			break
+		frames += 1
+		fastest = maxf(fastest, player.velocity_h.length())
+		fastest_motion = maxf(fastest_motion, (player.global_position - last).length() * 60.0)
+		last = player.global_position
+	return [fastest, fastest_motion, entry, player.velocity_h.length(), float(frames)]
+
+
+func test_a_slide_down_a_steep_frictionless_slope_keeps_speed_but_never_exceeds_max_speed() -> void:
+	_frictionless_slope(30.0, 20.0)
+	await spawn(Vector3(0.0, 20.0, 12.0))
+	var cap := _sliding().max_speed
+	var run := await _slide_down(0.5, 600)
+	assert_gt(run[4], 120.0, "slid down the slope for two seconds and more")
+	assert_lt(run[1], cap + 0.1, "the speed along the motion stays within max_speed: %s" % [run])
+	assert_lt(run[0], cap * cos(deg_to_rad(30.0)) + 0.05, "so does the horizontal speed")
+	assert_gt(run[3], run[2] + 3.0, "faster at the bottom than at the entry")
+	assert_gt(run[1], cap * 0.95, "it reaches the cap: the ice asks for more")
+	assert_all_finite()
+	assert_no_engine_errors()
+
+
+func test_a_slide_down_the_course_ice_ramp_never_exceeds_max_speed() -> void:
+	var section := add_scene("res://scenes/levels/parkour_slide_crawl.tscn") as Node3D
+	section.set(&"with_floor", true)
+	var at: Vector3 = section.call(&"spawn_point", "IceRamp")
+	await spawn(at)
+	var cap := _sliding().max_speed
+	var run := await _slide_down(0.2, 300)
+	assert_gt(run[4], 30.0, "slid down the ramp")
+	assert_lt(run[1], cap + 0.1, "the speed along the motion stays within max_speed: %s" % [run])
+	assert_gt(run[3], run[2] + 1.0, "faster at the bottom than at the entry")
+	assert_all_finite()
+	assert_no_engine_errors()
+
+
 func test_a_slide_into_a_ledge_ends_crouched_in_front_of_it() -> void:
 	level.add_floor(Vector2(20, 40))
 	level.add_step(0.3, Vector3(0.0, 0.0, -4.0), Vector2(4.0, 2.0))
