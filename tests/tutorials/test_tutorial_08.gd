@@ -149,6 +149,24 @@ func test_the_crawl_station_crawls_into_the_vent() -> void:
 	assert_no_engine_errors()
 
 
+func test_the_crawl_draws_only_this_frames_stand_up_sweep() -> void:
+	await _go_to(3)
+	hold(&"crouch")
+	hold(&"move_forward")
+	var crawling := await _until_state("Crawling", 20)
+	assert_true(crawling, "crouch + forward: Crawling (%s)" % [states])
+	# Past the deciding frame's casts (drawn for DECISION_SECONDS).
+	await step_physics(roundi(Tutorial.DECISION_SECONDS * 60.0) + 30)
+	assert_eq(_state(), "Crawling", "still crawling")
+	var drawn := UltraDebugDraw.item_count()
+	var this_frame := player.get_last_frame_casts().size()
+	assert_gt(this_frame, 0, "the crawl casts")
+	# One frame's casts (a ray is a line and two spheres), not half a second of sweeps.
+	assert_lt(drawn, this_frame * 3 + 4, "%d items drawn for %d casts" % [drawn, this_frame])
+	release_all()
+	assert_no_engine_errors()
+
+
 func test_casts_are_grouped_by_what_made_them() -> void:
 	assert_eq(Tutorial.cast_group("vault/left_hand/2,0"), "vault/left_hand")
 	assert_eq(Tutorial.cast_group("vault/path"), "vault/path")

@@ -216,9 +216,28 @@ static func summarize(records: Array[UltraCastRecord]) -> String:
 
 
 ## Draws [param records] with [UltraFrameDrawer] for [param duration] seconds (0: one frame).
+## [br]The frame drawer keeps a sweep (a motion cast) at least half a second, so its travelling
+## copy can be seen; drawn live, one a frame, they would pile up behind the body (the crawl's
+## stand-up sweep), so a live sweep is drawn for this frame only, start, end and path.
 static func draw_casts(records: Array[UltraCastRecord], duration: float = 0.0) -> void:
 	for record in records:
-		UltraFrameDrawer.draw_cast(record.to_dictionary(), duration)
+		var cast := record.to_dictionary()
+		if duration > 0.0 or not cast.has("motion"):
+			UltraFrameDrawer.draw_cast(cast, duration)
+			continue
+		var shape := UltraFrameDrawer.shape_from(
+			cast.get("shape") as Dictionary if cast.get("shape") is Dictionary else {}
+		)
+		var colour := (
+			UltraFrameDrawer.SUCCESS_COLOR if record.success else UltraFrameDrawer.FAILURE_COLOR
+		)
+		UltraDebugDraw.motion(
+			UltraFrameDrawer.transform(cast.get("transform")),
+			shape,
+			UltraFrameDrawer.vector(cast.get("motion"), Vector3.ZERO),
+			colour,
+			0.0
+		)
 
 
 func _on_frame_casts_finished(records: Array[UltraCastRecord]) -> void:
