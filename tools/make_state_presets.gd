@@ -196,11 +196,15 @@ func _save_vault_and_roll() -> int:
 
 func _vaulting() -> UltraDriverLayer:
 	var base := _layer("Vaulting")
-	base.core_y_offset = _f([_tc(_curve([[0.0, -0.1], [0.4, -0.35], [1.0, -0.45]]))])
+	# The state lifts the body over the hands' plane early (its path rises, then glides): the core
+	# sinks and the torso leans over the hands to keep them within reach; the feet tuck, the legs
+	# clear the top.
+	var core_y := [[0.0, -0.1], [0.3, -0.5], [0.6, -0.6], [1.0, -0.6]]
+	base.core_y_offset = _f([_tc(_curve(core_y))])
 	base.core_z_offset = _fti_f(_f([_tc(_curve([[0.0, 0.0], [0.5, -0.15], [1.0, 0.05]]))]))
-	base.core_tilt = _f([_tc(_curve([[0.0, -15.0], [0.45, -40.0], [1.0, -15.0]])), _to_rad()])
+	base.core_tilt = _f([_tc(_curve([[0.0, -15.0], [0.45, -70.0], [1.0, -15.0]])), _to_rad()])
 	base.spine_curl = _f([_tc(_curve([[0.0, -20.0], [0.5, -45.0], [1.0, -30.0]])), _to_rad()])
-	var feet_y := [[0.0, 0.15], [0.5, 0.45], [1.0, 0.1]]
+	var feet_y := [[0.0, 0.15], [0.5, 0.3], [1.0, 0.05]]
 	var feet_z := [[0.0, 0.15], [0.5, 0.0], [1.0, -0.2]]
 	base.left_foot_position = _fti(_ls(_v([_tc_v(-0.12, feet_y, feet_z)])), 0.05)
 	base.right_foot_position = _fti(_ls(_v([_tc_v(0.12, feet_y, feet_z)])), 0.05)
@@ -287,8 +291,10 @@ func _crawling() -> UltraDriverLayerSet:
 	base.right_foot_position = _fti(UltraVector3CodeControlledDriver.new())
 	base.left_knee_y_rotation = _f([_angle(-30), _angle_damp()])
 	base.right_knee_y_rotation = _f([_angle(30), _angle_damp()])
-	base.left_hand_position = _ls(_v([_const_v(Vector3(-0.225, 0.95, 0)), _damp_v(10)]))
-	base.right_hand_position = _ls(_v([_const_v(Vector3(0.25, 0.95, -0.055)), _damp_v(10)]))
+	# The hands, like the feet, go where the state puts them (planted on the floor or mid-step),
+	# blended in from the entry pose over the fixed time.
+	base.left_hand_position = _fti(UltraVector3CodeControlledDriver.new())
+	base.right_hand_position = _fti(UltraVector3CodeControlledDriver.new())
 	base.left_elbow_y_rotation = _f([_angle(5), _angle_damp()])
 	base.right_elbow_y_rotation = _f([_angle(-5), _angle_damp()])
 	return _layer_set("Crawling", [base])

@@ -11,6 +11,8 @@ var player: ParkourPlayer
 var states: Array[String] = []
 ## The feet bones' global positions at the last skeleton update (x: left, y: right).
 var feet: Array[Vector3] = [Vector3.ZERO, Vector3.ZERO]
+## The hand (wrist) bones' global positions at the last skeleton update (x: left, y: right).
+var hands: Array[Vector3] = [Vector3.ZERO, Vector3.ZERO]
 ## How many skeleton updates ran since the spawn.
 var skeleton_updates := 0
 
@@ -38,7 +40,7 @@ func spawn(at: Vector3, frames: int = 10, look_yaw: float = 0.0) -> ParkourPlaye
 	player.body_y_rotation = look_yaw
 	level.add_child(player)
 	var skeleton := player.player_model.skeleton
-	skeleton.skeleton_updated.connect(_capture_feet.bind(skeleton))
+	skeleton.skeleton_updated.connect(_capture_extremities.bind(skeleton))
 	await step_physics(frames)
 	return player
 
@@ -81,11 +83,13 @@ func floor_under(at: Vector3) -> float:
 	return point.y
 
 
-func _capture_feet(skeleton: Skeleton3D) -> void:
+func _capture_extremities(skeleton: Skeleton3D) -> void:
 	skeleton_updates += 1
 	for i in 2:
 		var bone := skeleton.find_bone("Foot.L" if i == 0 else "Foot.R")
 		feet[i] = skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin
+		bone = skeleton.find_bone("Hand.L" if i == 0 else "Hand.R")
+		hands[i] = skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin
 
 
 ## The highest point of the player's enabled collision shapes, metres above its origin.
@@ -100,6 +104,33 @@ func collider_top() -> float:
 			if capsule != null:
 				top = maxf(top, shape_transform.origin.y + capsule.height * 0.5)
 	return top
+
+
+## How deep the player's enabled collision shapes overlap [param body] now, metres (the longest
+## contact-pair distance of a shape query; 0 when they do not touch).
+func overlap_depth(body: CollisionObject3D) -> float:
+	var space := player.get_world_3d().direct_space_state
+	var deepest := 0.0
+	for owner_id in player.get_shape_owners():
+		if player.is_shape_owner_disabled(owner_id):
+			continue
+		var at := player.global_transform * player.shape_owner_get_transform(owner_id)
+		for i in player.shape_owner_get_shape_count(owner_id):
+			var query := PhysicsShapeQueryParameters3D.new()
+			query.shape = player.shape_owner_get_shape(owner_id, i)
+			query.transform = at
+			query.collision_mask = body.collision_layer
+			var others: Array[RID] = []
+			for hit: Dictionary in space.intersect_shape(query, 32):
+				var rid: RID = hit["rid"]
+				if rid != body.get_rid():
+					others.append(rid)
+			others.append(player.get_rid())
+			query.exclude = others
+			var points := space.collide_shape(query, 32)
+			for k in range(0, points.size() - 1, 2):
+				deepest = maxf(deepest, points[k].distance_to(points[k + 1]))
+	return deepest
 
 
 ## Asserts no component of the player holds a NaN: position, velocity, channels.
