@@ -196,9 +196,10 @@ func parkour_run_steps() -> Array[Dictionary]:
 		{"wait": 15},
 		{"hold": ["move_forward", "run"], "frames": 75},
 		{"wait": 30},
-		{"hold": ["move_forward", "crouch"], "frames": 150},
+		# The crawl's picture at the vent's mouth: further in, its roof hides the body.
+		{"hold": ["move_forward", "crouch"], "frames": 60},
 		{"shot": "crawling", "picture": IMAGES + "crawling.jpg"},
-		{"hold": ["move_forward", "crouch"], "frames": 250},
+		{"hold": ["move_forward", "crouch"], "frames": 340},
 		{"hold": ["move_forward"], "frames": 90},
 	]
 	return steps

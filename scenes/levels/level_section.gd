@@ -14,6 +14,13 @@ extends Node3D
 ##     add_feature("Step20", "step 20 cm", Vector3(0, 0, -1))
 ## [/codeblock]
 
+## Whether each feature shows its label (a scene that explains the features itself turns it off).
+@export var show_labels := true:
+	set(value):
+		show_labels = value
+		if is_inside_tree():
+			rebuild()
+
 var _geometry: Node3D
 var _spawns: Node3D
 
@@ -59,9 +66,11 @@ func spawn_names() -> PackedStringArray:
 
 
 ## Adds the spawn point [param feature] at [param spawn] (section space) and a label reading
-## [param text] above it.
+## [param text] above it (when [member show_labels]).
 func add_feature(feature: String, text: String, spawn: Vector3) -> void:
 	add_spawn(feature, spawn)
+	if not show_labels:
+		return
 	var label := Label3D.new()
 	label.name = feature + "Label"
 	label.text = text
