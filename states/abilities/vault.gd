@@ -4,8 +4,9 @@ class_name ParkourVault
 extends UltraAbility
 ## Vaults (SPEC §8.11, a "monkey" vault): while Jumping with forward input, two ray arrays look
 ## for the hands' places on an obstacle ahead; a sphere shape cast at the body and a sphere
-## motion cast along the vault prove there is room; then the hands go into [member vault_data]
-## and the state switches to Vaulting.
+## motion cast along the vault's path (its rise over the hands, then its glide: [method path_legs])
+## prove there is room; then the hands go into [member vault_data] and the state switches to
+## Vaulting.
 ##
 ## Each hand's array is a row of vertical rays going forward from the body; the nearest ray that
 ## hits is the obstacle's near edge. A hand is refused when that ray started inside the obstacle
@@ -55,13 +56,37 @@ func _component_physics_process(_delta: float) -> void:
 		var at := Transform3D(Basis.IDENTITY, player.global_position + Vector3.UP * check_height)
 		if player.try_shape_cast(at, check_shape, false, "vault/body").hit:
 			return
-		var motion := end - player.global_position
-		if player.try_cast_motion(at, motion, check_shape, false, "vault/path").hit:
-			return
+		for leg in path_legs(player.global_position, end, (left.point + right.point) * 0.5):
+			var from := Transform3D(Basis.IDENTITY, leg[0] + Vector3.UP * check_height)
+			if player.try_cast_motion(from, leg[1] - leg[0], check_shape, false, "vault/path").hit:
+				return
 	vault_data.left_hand_position = left.point
 	vault_data.right_hand_position = right.point
 	vault_data.direction = direction
 	queue_state_switch(ParkourVaulting, QueuePolicy.OVERWRITE)
+
+
+## The straight pieces of the path the body will take from [param start] to [param end] (feet,
+## global) over hands at [param hands]: the Vaulting state's rise to the hands' plane, then its
+## glide ([method ParkourVaulting.path_point]); one straight piece without a Vaulting state.
+## Each piece is [code][from, to][/code]; the chest sphere is swept along every one.
+func path_legs(start: Vector3, end: Vector3, hands: Vector3) -> Array[PackedVector3Array]:
+	var legs: Array[PackedVector3Array] = []
+	var vaulting := get_state(ParkourVaulting) as ParkourVaulting
+	var share := 1.0
+	if vaulting != null:
+		share = ParkourVaulting.rise_share(
+			start, end, hands, vaulting.body_reach, vaulting.min_rise_share
+		)
+	if share >= 1.0:
+		legs.append(PackedVector3Array([start, end]))
+		return legs
+	var rise := ParkourVaulting.path_point(
+		start, end, hands.y + vaulting.hands_clearance, share, share
+	)
+	legs.append(PackedVector3Array([start, rise]))
+	legs.append(PackedVector3Array([rise, end]))
+	return legs
 
 
 ## The hand place [param rays] find for [param player] — the nearest hit along the row, when it

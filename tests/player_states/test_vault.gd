@@ -208,6 +208,39 @@ func test_no_vault_when_the_landing_is_blocked() -> void:
 	assert_no_engine_errors()
 
 
+func test_the_room_check_sweeps_the_path_the_body_will_take() -> void:
+	level.add_floor()
+	level.add_box(Vector3(2, 1, 1.5), Vector3(0, 0.5, EDGE_Z - 0.75))
+	await spawn(Vector3.ZERO)
+	await _run_and_jump()
+	assert_true(states.has("Vaulting"), "vaults: %s" % [states])
+	var sweeps := frame_casts.filter(
+		func(r: UltraCastRecord) -> bool: return r.id == "vault/path" and r.success
+	)
+	assert_eq(sweeps.size(), 2, "the rise and the glide, swept in the deciding frame")
+	var vault := player.get_node("Abilities/Vault") as ParkourVault
+	var vaulting := player.get_node("States/Vaulting") as ParkourVaulting
+	var data := vaulting.vault_data
+	var rise := sweeps[0] as UltraCastRecord
+	var glide := sweeps[1] as UltraCastRecord
+	var start := rise.transform.origin - Vector3.UP * vault.check_height
+	var end := data.end_position()
+	var share := ParkourVaulting.rise_share(
+		start, end, data.hands_center(), vaulting.body_reach, vaulting.min_rise_share
+	)
+	var top := ParkourVaulting.path_point(
+		start, end, data.hands_center().y + vaulting.hands_clearance, share, share
+	)
+	assert_lt(share, 1.0, "the body rises before it glides")
+	assert_vector3_near(rise.transform.origin + rise.motion, glide.transform.origin, 1e-4)
+	assert_vector3_near(glide.transform.origin - Vector3.UP * vault.check_height, top, 1e-4)
+	assert_vector3_near(
+		glide.transform.origin + glide.motion - Vector3.UP * vault.check_height, end, 1e-4
+	)
+	assert_gt(top.y, data.hands_center().y, "the sweep rises above the hands' plane")
+	assert_no_engine_errors()
+
+
 func test_no_vault_onto_a_too_steep_top() -> void:
 	level.add_floor()
 	# A ridge (a box turned 45° about X) about 1 m high: both its faces are steeper than 30°.
