@@ -219,7 +219,9 @@ func _animate(delta: float) -> void:
 	# While stopping the step in progress is finished at no less than the stopping step's pace.
 	var pace := maxf(speed, stopping_step_speed) if phase == Phase.STOPPING else speed
 	gait.advance_by_movement(pace, 1.0 if forward >= 0.0 else -1.0, delta)
-	_gait.animate_torso(animator, 0.0, delta)
+	# The curves' values are set, not followed: this state's layer damps the core and spine
+	# channels already, and damping twice flattened the walk's bob from 2.7 cm to 0.8 cm.
+	_gait.animate_torso(animator)
 	animator.set_target(UltraAnimationChannels.Channel.CORE_LEAN, lean)
 	var body_y := body.global_position.y + body.velocity_v * delta
 	var frame := Transform3D(

@@ -13,6 +13,9 @@ extends UltraAbility
 ## (too tall) or the surface is steeper than [member max_surface_steepness]; such a ray is
 ## recorded as failed, so the debug drawing and the replay show why there was no vault.
 
+## How many straight pieces sweep the vault's rise (an eased curve).
+const RISE_PIECES := 3
+
 @export_group("Detection")
 ## Where the found hand positions go (the Vaulting state reads the same resource).
 @export var vault_data: ParkourVaultData
@@ -67,25 +70,28 @@ func _component_physics_process(_delta: float) -> void:
 
 
 ## The straight pieces of the path the body will take from [param start] to [param end] (feet,
-## global) over hands at [param hands]: the Vaulting state's rise to the hands' plane, then its
-## glide ([method ParkourVaulting.path_point]); one straight piece without a Vaulting state.
-## Each piece is [code][from, to][/code]; the chest sphere is swept along every one.
+## global) over hands at [param hands]: the Vaulting state's rise to the hands' plane, which eases
+## out, as [constant RISE_PIECES] chords of [method ParkourVaulting.path_point], then its straight
+## glide; one straight piece without a Vaulting state. Each piece is [code][from, to][/code]; the
+## chest sphere is swept along every one.
 func path_legs(start: Vector3, end: Vector3, hands: Vector3) -> Array[PackedVector3Array]:
 	var legs: Array[PackedVector3Array] = []
 	var vaulting := get_state(ParkourVaulting) as ParkourVaulting
-	var share := 1.0
-	if vaulting != null:
-		share = ParkourVaulting.rise_share(
-			start, end, hands, vaulting.body_reach, vaulting.min_rise_share
-		)
-	if share >= 1.0:
+	if vaulting == null:
 		legs.append(PackedVector3Array([start, end]))
 		return legs
-	var rise := ParkourVaulting.path_point(
-		start, end, hands.y + vaulting.hands_clearance, share, share
+	var share := ParkourVaulting.rise_share(
+		start, end, hands, vaulting.body_reach, vaulting.min_rise_share
 	)
-	legs.append(PackedVector3Array([start, rise]))
-	legs.append(PackedVector3Array([rise, end]))
+	var rise_y := hands.y + vaulting.hands_clearance
+	var previous := start
+	for i in range(1, RISE_PIECES + 1):
+		var p := share * i / RISE_PIECES
+		var point := ParkourVaulting.path_point(start, end, rise_y, share, p)
+		legs.append(PackedVector3Array([previous, point]))
+		previous = point
+	if share < 1.0:
+		legs.append(PackedVector3Array([previous, end]))
 	return legs
 
 

@@ -134,6 +134,34 @@ func test_the_replay_records_the_players_casts_and_colliders_of_each_frame() -> 
 		(last.player["abilities"] as Array).has("Roll"), "the names follow a disabled ability"
 	)
 	assert_eq(last.player["abilities"], _enabled_ability_names())
+	player.get_node("Abilities/Slide").free()
+	await step_physics(1)
+	last = recorder.replay.get_frame(recorder.replay.frame_count() - 1)
+	assert_false((last.player["abilities"] as Array).has("Slide"), "an ability that left")
+	assert_eq(last.player["abilities"], _enabled_ability_names())
+
+
+func test_recorded_casts_are_the_casts_as_they_were_in_their_frame() -> void:
+	level.add_floor()
+	await spawn(Vector3.ZERO)
+	var recorder := player.get_node("ReplayRecorder") as UltraReplayRecorder
+	var seen: Array[Array] = []
+	var keep := func(frame: UltraReplayFrame) -> void:
+		var plain: Array = []
+		for cast in player.get_frame_casts():
+			plain.append(cast.to_plain())
+		seen.append([frame, plain])
+	recorder.frame_recorded.connect(keep)
+	hold(&"move_forward")
+	await step_physics(10)
+	hold(&"jump")
+	await step_physics(20)
+	recorder.frame_recorded.disconnect(keep)
+	assert_eq(seen.size(), 30)
+	for entry in seen:
+		var frame := entry[0] as UltraReplayFrame
+		assert_true(frame.has_deferred_casts(), "not read before now")
+		assert_eq(frame.player["casts"], entry[1], "nothing changed a record after its frame")
 
 
 func _enabled_ability_names() -> Array:

@@ -217,27 +217,39 @@ func test_the_room_check_sweeps_the_path_the_body_will_take() -> void:
 	var sweeps := frame_casts.filter(
 		func(r: UltraCastRecord) -> bool: return r.id == "vault/path" and r.success
 	)
-	assert_eq(sweeps.size(), 2, "the rise and the glide, swept in the deciding frame")
+	assert_eq(sweeps.size(), ParkourVault.RISE_PIECES + 1, "the rise's chords and the glide")
 	var vault := player.get_node("Abilities/Vault") as ParkourVault
 	var vaulting := player.get_node("States/Vaulting") as ParkourVaulting
 	var data := vaulting.vault_data
-	var rise := sweeps[0] as UltraCastRecord
-	var glide := sweeps[1] as UltraCastRecord
-	var start := rise.transform.origin - Vector3.UP * vault.check_height
+	var lift := Vector3.UP * vault.check_height
+	var start := (sweeps[0] as UltraCastRecord).transform.origin - lift
 	var end := data.end_position()
+	var hands := data.hands_center()
 	var share := ParkourVaulting.rise_share(
-		start, end, data.hands_center(), vaulting.body_reach, vaulting.min_rise_share
-	)
-	var top := ParkourVaulting.path_point(
-		start, end, data.hands_center().y + vaulting.hands_clearance, share, share
+		start, end, hands, vaulting.body_reach, vaulting.min_rise_share
 	)
 	assert_lt(share, 1.0, "the body rises before it glides")
-	assert_vector3_near(rise.transform.origin + rise.motion, glide.transform.origin, 1e-4)
-	assert_vector3_near(glide.transform.origin - Vector3.UP * vault.check_height, top, 1e-4)
-	assert_vector3_near(
-		glide.transform.origin + glide.motion - Vector3.UP * vault.check_height, end, 1e-4
-	)
-	assert_gt(top.y, data.hands_center().y, "the sweep rises above the hands' plane")
+	for i in sweeps.size():
+		var sweep := sweeps[i] as UltraCastRecord
+		var p := minf(share * (i + 1) / ParkourVault.RISE_PIECES, 1.0)
+		var expected := ParkourVaulting.path_point(
+			start, end, hands.y + vaulting.hands_clearance, share, p
+		)
+		if i == sweeps.size() - 1:
+			expected = end
+		assert_vector3_near(
+			sweep.transform.origin + sweep.motion - lift,
+			expected,
+			1e-4,
+			"piece %d ends on the path" % i
+		)
+		if i > 0:
+			var before := sweeps[i - 1] as UltraCastRecord
+			assert_vector3_near(
+				before.transform.origin + before.motion, sweep.transform.origin, 1e-4, "joined"
+			)
+	var top := sweeps[ParkourVault.RISE_PIECES - 1] as UltraCastRecord
+	assert_gt((top.transform.origin + top.motion - lift).y, hands.y, "above the hands' plane")
 	assert_no_engine_errors()
 
 

@@ -88,6 +88,20 @@ func test_deferred_casts_become_plain_data_when_the_player_data_is_first_read() 
 	assert_eq((decoded.player["casts"] as Array)[0]["id"], "floor")
 
 
+func test_reading_other_entries_and_the_live_message_leave_the_casts_deferred() -> void:
+	var frame := UltraReplayFrame.new()
+	frame.player = {"state": "Moving", "abilities": ["Jump"]}
+	frame.game = {"physics_frame": 7, "actions": [], "errors": []}
+	frame.defer_casts([UltraCastRecord.miss("floor")])
+	assert_eq(frame.player_value("state"), "Moving")
+	var message := UltraReplayRecorder.live_message(frame)
+	assert_eq(message[2], "Moving")
+	assert_eq(message[3], ["Jump"])
+	assert_true(frame.has_deferred_casts(), "the timeline's message needs no casts")
+	assert_eq((frame.player_value("casts") as Array).size(), 1, "asked for: turned into data")
+	assert_false(frame.has_deferred_casts())
+
+
 func test_new_player_data_drops_casts_still_deferred() -> void:
 	var frame := UltraReplayFrame.new()
 	frame.player = {"state": "Moving"}

@@ -122,3 +122,33 @@ func test_look_ups_by_script_follow_components_and_helpers_coming_and_going() ->
 	quiet.free()
 	assert_eq(a.get_ability(QuietAbility), null, "an ability that left is not found")
 	assert_eq(a.get_state(OtherState), c)
+
+
+## An ability that counts its physics frames in _handle (the dispatch's own handler).
+class HandlingAbility:
+	extends UltraAbility
+	var physics_events := 0
+
+	func _handle(event: Event, delta: float) -> void:
+		if event == Event.PHYSICS_PROCESS:
+			physics_events += 1
+		super(event, delta)
+
+
+func test_a_component_that_extends_handle_gets_every_physics_event() -> void:
+	var handling := HandlingAbility.new()
+	handling.name = "Handling"
+	handling.enabled_on_start = true
+	_build(func() -> void: entity.add_child(handling))
+	await step_physics(3)
+	assert_true(handling.is_physics_processing())
+	assert_eq(handling.physics_events, 3, "its _handle runs every physics frame")
+
+
+func test_a_state_look_up_does_not_hide_an_ability_of_the_same_script() -> void:
+	_build()
+	assert_eq(a.get_state(RecordingAbility), null, "no state is a RecordingAbility")
+	assert_eq(a.get_ability(RecordingAbility), jump, "the ability is still found")
+	assert_true(a.can(RecordingAbility))
+	assert_eq(a.get_ability(UltraComponent), jump, "the first ability, not the first state")
+	assert_eq(a.get_state(UltraComponent), a, "the first state")

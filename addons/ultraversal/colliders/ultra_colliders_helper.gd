@@ -26,7 +26,9 @@ extends UltraComponentHelper
 var registration: UltraColliderRegistration:
 	get:
 		return _registration
-## The last body-part transforms received (slot → [Transform3D] relative to the body).
+## The last body-part transforms received (slot → [Transform3D] relative to the body): current
+## while the state is active (the helper listens to the player's slots only then; on enter it
+## takes the player's latest ones).
 var slots: Dictionary:
 	get:
 		return _slots

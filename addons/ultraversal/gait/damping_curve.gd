@@ -17,7 +17,9 @@ extends Resource
 		if curve != null and not curve.changed.is_connected(emit_changed):
 			curve.changed.connect(emit_changed)
 		emit_changed()
-## λ: how many times a second the distance to the curve's value halves (0: no damping).
+## λ: how many times a second the distance to the curve's value halves (0: no damping). Used
+## when a state follows the curve ([method sample_damped], [method UltraGaitHelper.animate_torso]
+## with a delta); Moving sets the value instead, because its layer damps the channel.
 @export_range(0.0, 60.0, 0.1, "or_greater", "suffix:1/s") var smoothness := 20.0:
 	set(value):
 		smoothness = maxf(value, 0.0)

@@ -13,7 +13,7 @@ extends UltraPlayerHelper
 ## state's physics process, before the animator runs (its post slot):
 ## [codeblock]
 ## gait.blend_weight = UltraGaitHelper.blend_for_speed(speed, walk.top_speed, run.top_speed)
-## gait.animate_torso(animator, 0.0, delta)
+## gait.animate_torso(animator)
 ## gait.animate_feet(animator, Vector2(left_ground_y, right_ground_y))
 ## gait.animate_hands(animator)
 ## [/codeblock]
@@ -79,7 +79,8 @@ func sample() -> UltraGaitPose:
 
 ## Sets the core X/Y offset, tilt and spine twist targets from a new sample. With [param delta]
 ## > 0 the walk and run damping curves are followed from the channels' current values, each with
-## its own smoothness (see [method UltraGaitAnimation.sample_blend]); with 0 they are set.
+## its own smoothness (see [method UltraGaitAnimation.sample_blend]); with 0 they are set — what a
+## state whose driver layer damps those channels itself wants (Moving's does).
 func animate_torso(
 	animator: UltraAnimatorHelper, extra_tilt: float = 0.0, delta: float = 0.0
 ) -> void:

@@ -74,16 +74,33 @@ func has_deferred_casts() -> bool:
 	return _deferred_casts != null
 
 
+## One entry of [member player] read without turning deferred casts into plain data (unless
+## [param key] is [code]"casts"[/code]): for readers that never look at the casts, like the
+## editor's live timeline.
+func player_value(key: String, default: Variant = null) -> Variant:
+	if key == "casts" and _deferred_casts != null:
+		_settle_casts()
+	return _player.get(key, default)
+
+
+## A recorded cast as plain data: its [code]to_plain()[/code], else its
+## [code]to_dictionary()[/code] made plain, else [method plain] of it.
+static func plain_cast(cast: Variant) -> Variant:
+	var object := cast as Object
+	if object != null:
+		if object.has_method("to_plain"):
+			return object.call("to_plain")
+		if object.has_method("to_dictionary"):
+			return plain(object.call("to_dictionary"))
+	return plain(cast)
+
+
 func _settle_casts() -> void:
 	var records: Array = _deferred_casts
 	_deferred_casts = null
 	var casts: Array = []
 	for record: Variant in records:
-		var object := record as Object
-		if object != null and object.has_method("to_plain"):
-			casts.append(object.call("to_plain"))
-		else:
-			casts.append(plain(record))
+		casts.append(plain_cast(record))
 	_player["casts"] = casts
 
 

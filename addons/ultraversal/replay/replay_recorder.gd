@@ -59,7 +59,8 @@ var _errors: UltraErrorLog
 var _actions: Array[StringName] = []
 var _shape_descriptions: Dictionary = {}
 var _abilities: Array = []
-var _abilities_valid := false
+var _abilities_version := -2
+var _abilities_entity: Node
 var _last_switch: UltraStateSwitch
 var _last_initiator := ""
 
@@ -69,9 +70,6 @@ func _ready() -> void:
 	replay.capacity = capacity
 	replay.frame_rate = Engine.physics_ticks_per_second
 	_server = get_node_or_null(^"/root/StateMachine") as UltraComponent.StateMachineScript
-	if _server != null:
-		_server.ability_enabled.connect(_on_abilities_changed)
-		_server.ability_disabled.connect(_on_abilities_changed)
 	_errors = UltraErrorLog.install()
 	for action in InputMap.get_actions():
 		if not String(action).begins_with("ui_"):
@@ -138,8 +136,8 @@ static func live_message(frame: UltraReplayFrame) -> Array:
 	return [
 		frame.game.get("physics_frame", 0),
 		UltraReplayFrame.plain(frame.position),
-		frame.player.get(UltraTimelineModel.STATE_KEY, ""),
-		frame.player.get(UltraTimelineModel.ABILITIES_KEY, []),
+		frame.player_value(UltraTimelineModel.STATE_KEY, ""),
+		frame.player_value(UltraTimelineModel.ABILITIES_KEY, []),
 		frame.game.get(UltraTimelineModel.ACTIONS_KEY, []),
 		frame.game.get(UltraTimelineModel.ERRORS_KEY, []),
 	]
@@ -226,7 +224,7 @@ func _player_data() -> Dictionary:
 	if player == null and entity.has_method("get_frame_casts"):
 		var casts: Array = []
 		for cast: Variant in entity.call("get_frame_casts") as Array:
-			casts.append(_plain_of(cast))
+			casts.append(UltraReplayFrame.plain_cast(cast))
 		data["casts"] = casts
 	if state != null and state.has_method("get_debug_shapes"):
 		data["extra_shapes"] = UltraReplayFrame.plain(state.call("get_debug_shapes"))
@@ -248,22 +246,20 @@ func _player_data() -> Dictionary:
 	return data
 
 
-## The names of the entity's enabled abilities, shared by the frames until an ability is
-## enabled or disabled (a recorded frame's data is read, never modified).
+## The names of the entity's enabled abilities, shared by the frames until they may have
+## changed ([method UltraComponent.StateMachineScript.get_abilities_version]; a recorded frame's
+## data is read, never modified).
 func _ability_names() -> Array:
-	if _abilities_valid:
+	var version := _server.get_abilities_version(entity)
+	if version == _abilities_version and entity == _abilities_entity:
 		return _abilities
 	var names: Array = []
 	for ability in _server.get_enabled_abilities(entity):
 		names.append(String(ability.name))
 	_abilities = names
-	_abilities_valid = true
+	_abilities_version = version
+	_abilities_entity = entity
 	return names
-
-
-func _on_abilities_changed(changed_entity: Node, _ability: UltraAbility) -> void:
-	if changed_entity == entity:
-		_abilities_valid = false
 
 
 ## Every enabled shape of [param body], in global space, as plain data.
@@ -300,17 +296,6 @@ func _describe(shape: Shape3D) -> Variant:
 
 func _forget_shape(id: int) -> void:
 	_shape_descriptions.erase(id)
-
-
-## A recorded cast as plain data (its [code]to_plain()[/code] or [code]to_dictionary()[/code]).
-static func _plain_of(cast: Variant) -> Variant:
-	if cast is Object:
-		var object := cast as Object
-		if object.has_method("to_plain"):
-			return object.call("to_plain")
-		if object.has_method("to_dictionary"):
-			return UltraReplayFrame.plain(object.call("to_dictionary"))
-	return UltraReplayFrame.plain(cast)
 
 
 func _channels() -> UltraAnimationChannels:

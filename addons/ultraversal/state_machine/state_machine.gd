@@ -53,20 +53,38 @@ class EntityRecord:
 	var has_queued := false
 	var started := false
 	var logging := false
-	## Script → the first state or ability that is one (null: none); emptied when a component
-	## registers or leaves, so look-ups by script cost a dictionary read.
-	var by_script: Dictionary[Script, UltraComponent] = {}
+	## Counts the changes of the enabled abilities (enabled, disabled, registered, left).
+	var abilities_version := 0
+	## Script → the first state that is one (null: none), and the same for abilities; emptied
+	## when a component registers or leaves and when the lists are sorted, so look-ups by script
+	## cost a dictionary read.
+	var states_by_script: Dictionary[Script, UltraComponent] = {}
+	var abilities_by_script: Dictionary[Script, UltraComponent] = {}
 
-	## The first of [param components] whose script is or extends [param script] (remembered).
-	func find(components: Array, script: Script) -> UltraComponent:
-		var known: UltraComponent = by_script.get(script)
-		if known != null or by_script.has(script):
+	## The first state whose script is or extends [param script] (remembered), or null.
+	func find_state(script: Script) -> UltraState:
+		return _find(states, states_by_script, script) as UltraState
+
+	## The first ability whose script is or extends [param script] (remembered), or null.
+	func find_ability(script: Script) -> UltraAbility:
+		return _find(abilities, abilities_by_script, script) as UltraAbility
+
+	## Forgets every remembered look-up.
+	func forget_look_ups() -> void:
+		states_by_script.clear()
+		abilities_by_script.clear()
+
+	func _find(
+		components: Array, cache: Dictionary[Script, UltraComponent], script: Script
+	) -> UltraComponent:
+		var known: UltraComponent = cache.get(script)
+		if known != null or cache.has(script):
 			return known
 		for component: UltraComponent in components:
 			if is_instance_of(component, script):
 				known = component
 				break
-		by_script[script] = known
+		cache[script] = known
 		return known
 
 
@@ -91,7 +109,8 @@ func register_component(component: UltraComponent) -> void:
 		_records[entity] = record
 		if not entity.is_node_ready():
 			entity.ready.connect(_start_entity.bind(record), CONNECT_ONE_SHOT)
-	record.by_script.clear()
+	record.forget_look_ups()
+	record.abilities_version += 1
 	component._record = record
 	if component is UltraState:
 		record.states.append(component as UltraState)
@@ -115,7 +134,8 @@ func unregister_component(component: UltraComponent) -> void:
 	var record: EntityRecord = _records.get(component.entity)
 	if record == null:
 		return
-	record.by_script.clear()
+	record.forget_look_ups()
+	record.abilities_version += 1
 	component._record = null
 	if component is UltraState:
 		record.states.erase(component as UltraState)
@@ -160,7 +180,7 @@ func get_state(entity: Node, script: Script) -> UltraState:
 	var record: EntityRecord = _records.get(entity)
 	if record == null:
 		return null
-	return record.find(record.states, script) as UltraState
+	return record.find_state(script)
 
 
 ## The ability of [param entity] whose script is or extends [param script], or [code]null[/code].
@@ -168,7 +188,7 @@ func get_ability(entity: Node, script: Script) -> UltraAbility:
 	var record: EntityRecord = _records.get(entity)
 	if record == null:
 		return null
-	return record.find(record.abilities, script) as UltraAbility
+	return record.find_ability(script)
 
 
 #endregion
@@ -316,6 +336,14 @@ func get_disabled_abilities(entity: Node) -> Array[UltraAbility]:
 	return result
 
 
+## A number that changes whenever the enabled abilities of [param entity] may have changed
+## (an ability enabled or disabled, a component registered or gone): users that remember
+## [method get_enabled_abilities] compare it (-1 for an unknown entity).
+func get_abilities_version(entity: Node) -> int:
+	var record: EntityRecord = _records.get(entity)
+	return -1 if record == null else record.abilities_version
+
+
 ## Enables [param target]; an error (and no change) if it is unknown or enabled already.
 func enable_ability(entity: Node, target: Variant, _initiator: Object = null) -> bool:
 	return _change_ability(entity, target, true, "enable_ability")
@@ -382,6 +410,7 @@ func _start_entity(record: EntityRecord) -> void:
 	var by_tree_order := func(a: Node, b: Node) -> bool: return b.is_greater_than(a)
 	record.states.sort_custom(by_tree_order)
 	record.abilities.sort_custom(by_tree_order)
+	record.forget_look_ups()
 	if record.logging:
 		for component: UltraComponent in record.states + record.abilities:
 			var names: Array[String] = []
@@ -458,6 +487,7 @@ func _change_ability(entity: Node, target: Variant, enable: bool, what: String) 
 
 
 func _set_enabled(record: EntityRecord, ability: UltraAbility, enable: bool) -> void:
+	record.abilities_version += 1
 	if enable:
 		record.enabled[ability] = true
 		ability.process_mode = Node.PROCESS_MODE_INHERIT

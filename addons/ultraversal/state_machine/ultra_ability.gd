@@ -46,5 +46,9 @@ func _handle(event: Event, delta: float) -> void:
 			super(event, delta)
 
 
+func _framework_script() -> Script:
+	return UltraAbility
+
+
 func _kind() -> String:
 	return "ability"

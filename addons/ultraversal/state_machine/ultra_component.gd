@@ -117,14 +117,14 @@ func toggle_ability(target: Variant) -> bool:
 ## The entity's state whose script is (or extends) [param script], or [code]null[/code].
 func get_state(script: Script) -> UltraState:
 	if _record != null:
-		return _record.find(_record.states, script) as UltraState
+		return _record.find_state(script)
 	return null if _server == null else _server.get_state(_entity, script)
 
 
 ## The entity's ability whose script is (or extends) [param script], or [code]null[/code].
 func get_ability(script: Script) -> UltraAbility:
 	if _record != null:
-		return _record.find(_record.abilities, script) as UltraAbility
+		return _record.find_ability(script)
 	return null if _server == null else _server.get_ability(_entity, script)
 
 
@@ -197,7 +197,7 @@ func processes_event(physics: bool) -> bool:
 	if not (_hooks[event * 2].is_empty() and _hooks[event * 2 + 1].is_empty()):
 		return true
 	var method := &"_component_physics_process" if physics else &"_component_process"
-	return UltraComponentHelper.overrides(get_script() as Script, method)
+	return UltraComponentHelper.overrides(get_script() as Script, method) or _extends_handle()
 
 
 ## Dispatches [param event] now: pre hooks, own handler, post hooks. Used by the StateMachine.
@@ -250,7 +250,21 @@ func _update_processing() -> void:
 	set_process(processes_event(false))
 	set_physics_process(processes_event(true))
 	var physics := Event.PHYSICS_PROCESS * 2
-	_physics_hooked = not (_hooks[physics].is_empty() and _hooks[physics + 1].is_empty())
+	_physics_hooked = (
+		not (_hooks[physics].is_empty() and _hooks[physics + 1].is_empty()) or _extends_handle()
+	)
+
+
+# Whether this component's script extends _handle() beyond the framework's own classes (then
+# every event goes through it, as the dispatch does).
+func _extends_handle() -> bool:
+	var own := UltraComponentHelper.declarations(get_script() as Script, &"_handle")
+	return own > UltraComponentHelper.declarations(_framework_script(), &"_handle")
+
+
+# The framework class this component is made from (UltraState, UltraAbility or UltraComponent).
+func _framework_script() -> Script:
+	return UltraComponent
 
 
 #endregion

@@ -33,10 +33,11 @@ const _POST_METHODS: Array[StringName] = [
 	&"_post_disabled",
 ]
 
-## The component this helper belongs to.
-## Script → the names of the methods it overrides (see [method overrides]), found once per script.
-static var _overridden_by_script: Dictionary[Script, Dictionary] = {}
+# Script → method name → how many scripts of its inheritance chain declare it (see
+# [method declarations]), counted once per script.
+static var _declarations_by_script: Dictionary[Script, Dictionary] = {}
 
+## The component this helper belongs to.
 var host: UltraComponent:
 	get:
 		return _host
@@ -140,20 +141,24 @@ func fills_slot(event: UltraComponent.Event, slot: UltraComponent.Slot) -> bool:
 
 ## Whether [param script] (or one of its base scripts) overrides [param method], a method that
 ## a base script of it declares: the method is declared more than once along the inheritance
-## chain. Looked up once per script.
+## chain ([method declarations] > 1).
 static func overrides(script: Script, method: StringName) -> bool:
+	return declarations(script, method) > 1
+
+
+## How many scripts of [param script]'s inheritance chain (itself included) declare
+## [param method]. Counted once per script and remembered: a script edited while the game runs
+## (hot reload) keeps the counts of its first use.
+static func declarations(script: Script, method: StringName) -> int:
 	if script == null:
-		return false
-	var found: Dictionary = _overridden_by_script.get(script, {})
-	if found.is_empty() and not _overridden_by_script.has(script):
-		var seen := {}
+		return 0
+	var counts: Dictionary = _declarations_by_script.get(script, {})
+	if counts.is_empty() and not _declarations_by_script.has(script):
 		for info in script.get_script_method_list():
 			var method_name: StringName = info["name"]
-			if seen.has(method_name):
-				found[method_name] = true
-			seen[method_name] = true
-		_overridden_by_script[script] = found
-	return found.has(method)
+			counts[method_name] = (counts.get(method_name, 0) as int) + 1
+		_declarations_by_script[script] = counts
+	return counts.get(method, 0) as int
 
 
 func _pre_hook(event: UltraComponent.Event) -> Callable:

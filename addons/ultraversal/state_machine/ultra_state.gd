@@ -55,6 +55,10 @@ func _handle(event: Event, delta: float) -> void:
 			super(event, delta)
 
 
+func _framework_script() -> Script:
+	return UltraState
+
+
 func _kind() -> String:
 	return "state"
 
