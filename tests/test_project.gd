@@ -61,6 +61,25 @@ func test_ensure_registered_adds_missing_actions_and_keeps_user_bindings() -> vo
 		InputMap.action_add_event(UltraInputActions.JUMP, event)
 
 
+func test_ensure_key_actions_adds_a_scenes_missing_keys_only() -> void:
+	var own := &"test_own_action"
+	var taken := &"test_taken_action"
+	InputMap.add_action(taken)
+	var custom := InputEventKey.new()
+	custom.physical_keycode = KEY_K
+	InputMap.action_add_event(taken, custom)
+	var added := UltraInputActions.ensure_key_actions({own: KEY_9, taken: KEY_8})
+	assert_eq(added, 1, "only the missing action")
+	var events := InputMap.action_get_events(own)
+	assert_eq(events.size(), 1)
+	assert_eq((events[0] as InputEventKey).physical_keycode, KEY_9)
+	var kept := InputMap.action_get_events(taken)
+	assert_eq((kept[0] as InputEventKey).physical_keycode, KEY_K, "a user's binding wins")
+	assert_eq(UltraInputActions.ensure_key_actions({own: KEY_9}), 0, "twice: nothing to add")
+	InputMap.erase_action(own)
+	InputMap.erase_action(taken)
+
+
 func test_default_bindings_cover_keyboard_and_gamepad_for_movement() -> void:
 	var events := UltraInputActions.events_for(UltraInputActions.MOVE_FORWARD)
 	assert_true(events.any(func(e: InputEvent) -> bool: return e is InputEventKey))

@@ -52,11 +52,7 @@ var run_phase := RunPhase.IDLE
 
 func _ready() -> void:
 	UltraInputActions.ensure_registered()
-	if not InputMap.has_action(RESTART_RUN):
-		InputMap.add_action(RESTART_RUN)
-		var key := InputEventKey.new()
-		key.physical_keycode = KEY_R
-		InputMap.action_add_event(RESTART_RUN, key)
+	UltraInputActions.ensure_key_actions({RESTART_RUN: KEY_R})
 	if slide_section != null:
 		# A slide off the ice ramp is far too fast to stop on the flat: a kerb ends it (a ledge
 		# ends a slide in Crouching).

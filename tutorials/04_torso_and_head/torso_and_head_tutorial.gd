@@ -47,12 +47,7 @@ var _value_labels: Dictionary[StringName, Label] = {}
 ## Adds the tutorial's actions to the InputMap when the project lacks them.
 static func ensure_actions() -> void:
 	UltraInputActions.ensure_registered()
-	for action: StringName in ACTIONS:
-		if not InputMap.has_action(action):
-			InputMap.add_action(action)
-			var key := InputEventKey.new()
-			key.physical_keycode = ACTIONS[action]
-			InputMap.action_add_event(action, key)
+	UltraInputActions.ensure_key_actions(ACTIONS)
 
 
 func _ready() -> void:

@@ -46,12 +46,7 @@ static func ensure_actions() -> void:
 	var keys: Dictionary[StringName, Key] = {HIGH_STEPS_ACTION: HIGH_STEPS_KEY}
 	for action: StringName in SPEED_ACTIONS:
 		keys[action] = SPEED_ACTIONS[action][0]
-	for action: StringName in keys:
-		if not InputMap.has_action(action):
-			InputMap.add_action(action)
-			var key := InputEventKey.new()
-			key.physical_keycode = keys[action]
-			InputMap.action_add_event(action, key)
+	UltraInputActions.ensure_key_actions(keys)
 
 
 func _ready() -> void:

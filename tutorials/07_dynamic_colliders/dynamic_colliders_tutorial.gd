@@ -41,12 +41,7 @@ static func ensure_actions() -> void:
 	var keys: Dictionary[StringName, Key] = {TURN_ACTION: TURN_KEY}
 	for action: StringName in STATE_ACTIONS:
 		keys[action] = STATE_ACTIONS[action][0]
-	for action: StringName in keys:
-		if not InputMap.has_action(action):
-			InputMap.add_action(action)
-			var key := InputEventKey.new()
-			key.physical_keycode = keys[action]
-			InputMap.action_add_event(action, key)
+	UltraInputActions.ensure_key_actions(keys)
 
 
 ## The body parts of [param model] relative to [param body]: slot → [Transform3D], what

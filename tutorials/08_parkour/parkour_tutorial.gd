@@ -105,12 +105,10 @@ var _history: Array[String] = []
 ## Adds the tutorial's actions (and the player's) to the InputMap when the project lacks them.
 static func ensure_actions() -> void:
 	UltraInputActions.ensure_registered()
+	var keys: Dictionary[StringName, Key] = {}
 	for i in STATION_ACTIONS.size():
-		if not InputMap.has_action(STATION_ACTIONS[i]):
-			InputMap.add_action(STATION_ACTIONS[i])
-			var key := InputEventKey.new()
-			key.physical_keycode = STATION_KEYS[i]
-			InputMap.action_add_event(STATION_ACTIONS[i], key)
+		keys[STATION_ACTIONS[i]] = STATION_KEYS[i]
+	UltraInputActions.ensure_key_actions(keys)
 
 
 ## Groups a cast id by what made it: [code]vault/left_hand/2,0[/code] →

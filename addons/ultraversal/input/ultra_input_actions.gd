@@ -92,6 +92,26 @@ static func ensure_registered() -> int:
 	return added
 
 
+## Adds every action of [param keys] ([code]action → Key[/code], a physical key) that the
+## [InputMap] lacks, bound to that key; returns how many it added. For a scene's own actions
+## (a tutorial's station keys): existing actions keep their bindings.
+## [codeblock]
+## UltraInputActions.ensure_key_actions({&"restart_run": KEY_R})
+## [/codeblock]
+static func ensure_key_actions(keys: Dictionary) -> int:
+	var added := 0
+	for action: StringName in keys:
+		if InputMap.has_action(action):
+			continue
+		InputMap.add_action(action, DEADZONE)
+		var key := InputEventKey.new()
+		key.physical_keycode = keys[action]
+		key.device = -1
+		InputMap.action_add_event(action, key)
+		added += 1
+	return added
+
+
 ## Builds the default [InputEvent]s bound to [param action] (empty for an unknown action).
 static func events_for(action: StringName) -> Array[InputEvent]:
 	var events: Array[InputEvent] = []
