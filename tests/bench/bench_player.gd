@@ -60,6 +60,21 @@ func _run() -> void:
 	quit()
 
 
+## Player [param index] of a crowd of [param count], side by side 3 m apart: the real player
+## scene without its HUD and camera (and without the mannequin's meshes unless [param meshes]).
+static func simulated_player(index: int, count: int, meshes: bool = false) -> ParkourPlayer:
+	var player := PLAYER.instantiate() as ParkourPlayer
+	player.take_camera = false
+	player.position = Vector3((index - count * 0.5) * 3.0, 0.0, 150.0)
+	player.get_node("HUD").free()
+	player.hud_label = null
+	if not meshes:
+		for child in player.player_model.skeleton.get_children():
+			if child is BoneAttachment3D:
+				child.free()
+	return player
+
+
 ## The mean frame time, microseconds, of a level with [param count] running players (with the
 ## mannequin's meshes when [param meshes], the replay's debug data when [param debug_data];
 ## standing still unless [param running]).
@@ -68,15 +83,7 @@ func _frame_usec(count: int, meshes: bool, debug_data: bool = true, running := t
 	root.add_child(level)
 	UltraLevelGeometry.flat_floor(level, Vector2(400.0, 400.0))
 	for i in count:
-		var player := PLAYER.instantiate() as ParkourPlayer
-		player.take_camera = false
-		player.position = Vector3((i - count * 0.5) * 3.0, 0.0, 150.0)
-		player.get_node("HUD").free()
-		player.hud_label = null
-		if not meshes:
-			for child in player.player_model.skeleton.get_children():
-				if child is BoneAttachment3D:
-					child.free()
+		var player := simulated_player(i, count, meshes)
 		(player.get_node("ReplayRecorder") as UltraReplayRecorder).record_debug = debug_data
 		level.add_child(player)
 	if running:

@@ -18,7 +18,7 @@ extends SceneTree
 ## [br]Run: [code]tools/godot.sh --fixed --headless --path . --script
 ## res://tests/bench/bench_player_parts.gd[/code] (or [code]make bench[/code]).
 
-const PLAYER := preload("res://scenes/player/player.tscn")
+const BenchPlayer := preload("bench_player.gd")
 const CROWD := 8
 const REPEATS := 5
 ## Each piece is timed in this many batches of [constant REPEATS] calls per player; the best
@@ -81,14 +81,7 @@ func _build() -> void:
 	root.add_child(_level)
 	UltraLevelGeometry.flat_floor(_level, Vector2(400.0, 400.0))
 	for i in CROWD:
-		var player := PLAYER.instantiate() as ParkourPlayer
-		player.take_camera = false
-		player.position = Vector3((i - CROWD * 0.5) * 3.0, 0.0, 150.0)
-		player.get_node("HUD").free()
-		player.hud_label = null
-		for child in player.player_model.skeleton.get_children():
-			if child is BoneAttachment3D:
-				child.free()
+		var player := BenchPlayer.simulated_player(i, CROWD)
 		_level.add_child(player)
 		var marker := StartMarker.new()
 		player.player_model.skeleton.add_child(marker)
