@@ -161,7 +161,7 @@ func to_plain() -> Dictionary:
 			data["from"] = [from.x, from.y, from.z]
 			data["to"] = [to.x, to.y, to.z]
 		_:
-			data["transform"] = UltraReplayFrame.plain(transform)
+			data["transform"] = UltraReplayFrame.plain_transform(transform)
 			data["shape"] = UltraReplayFrame.plain(describe_shape(shape))
 			if kind == Kind.MOTION:
 				data["motion"] = [motion.x, motion.y, motion.z]

@@ -233,6 +233,13 @@ static func check_structure(bytes: PackedByteArray, expected_bones: int = -1) ->
 	return ""
 
 
+## [param t] as plain data: its basis columns x, y, z, then its origin (12 numbers).
+static func plain_transform(t: Transform3D) -> Array:
+	var b := t.basis
+	var o := t.origin
+	return [b.x.x, b.x.y, b.x.z, b.y.x, b.y.y, b.y.z, b.z.x, b.z.y, b.z.z, o.x, o.y, o.z]
+
+
 ## [param value] as plain data: vectors and transforms become arrays of numbers, string names
 ## strings; arrays and dictionaries are converted item by item; anything else becomes its text.
 static func plain(value: Variant) -> Variant:
@@ -251,22 +258,7 @@ static func plain(value: Variant) -> Variant:
 			var q := value as Quaternion
 			return [q.x, q.y, q.z, q.w]
 		TYPE_TRANSFORM3D:
-			var t := value as Transform3D
-			var b := t.basis
-			return [
-				b.x.x,
-				b.x.y,
-				b.x.z,
-				b.y.x,
-				b.y.y,
-				b.y.z,
-				b.z.x,
-				b.z.y,
-				b.z.z,
-				t.origin.x,
-				t.origin.y,
-				t.origin.z
-			]
+			return plain_transform(value as Transform3D)
 		TYPE_ARRAY:
 			var items: Array = []
 			for item: Variant in value as Array:

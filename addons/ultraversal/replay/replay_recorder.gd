@@ -269,11 +269,9 @@ func _colliders(body: CollisionObject3D) -> Array:
 	for owner_id in body.get_shape_owners():
 		if body.is_shape_owner_disabled(owner_id):
 			continue
-		var global := body_transform * body.shape_owner_get_transform(owner_id)
-		var b := global.basis
-		var o := global.origin
-		# UltraReplayFrame.plain(global), written out (this runs every frame).
-		var where := [b.x.x, b.x.y, b.x.z, b.y.x, b.y.y, b.y.z, b.z.x, b.z.y, b.z.z, o.x, o.y, o.z]
+		var where := UltraReplayFrame.plain_transform(
+			body_transform * body.shape_owner_get_transform(owner_id)
+		)
 		for i in body.shape_owner_get_shape_count(owner_id):
 			var shape := body.shape_owner_get_shape(owner_id, i)
 			shapes.append({"transform": where, "shape": _describe(shape)})
