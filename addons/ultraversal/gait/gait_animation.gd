@@ -168,14 +168,9 @@ static func sample_curve_blend(a: Curve, b: Curve, offset: float, weight: float)
 static func _blend_damping(
 	a: UltraDampingCurve, b: UltraDampingCurve, offset: float, weight: float
 ) -> float:
-	# sample_curve_blend() on the curves, written out (three channels, every frame).
-	var va := 0.0
-	if weight < 1.0 and a != null and a.curve != null:
-		va = a.curve.sample(offset)
-	if weight <= 0.0:
-		return va
-	var vb := 0.0 if b == null or b.curve == null else b.curve.sample(offset)
-	return vb if weight >= 1.0 else lerpf(va, vb, weight)
+	return sample_curve_blend(
+		null if a == null else a.curve, null if b == null else b.curve, offset, weight
+	)
 
 
 # The thesis' damped blend: each damping curve followed from [param current], then blended.
