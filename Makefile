@@ -3,6 +3,7 @@
 #   make test    install what is missing, then format check, lint and every test suite
 #   make bench   benchmarks (BENCH <name> <value> <unit> lines)
 #   make shots   re-take the README and tutorial pictures
+#   make editor  open the project in the Godot editor (under Xvfb where there is no display)
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
@@ -17,10 +18,10 @@ GD_DIRS := addons/ultraversal scenes states drivers tests tutorials tools
 GD_FILES = $(shell find $(GD_DIRS) -name '*.gd' 2>/dev/null | sort)
 export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
 
-.PHONY: help setup godot test format format-check lint unit play bench shots replay-check editor-shot clean
+.PHONY: help setup godot test format format-check lint unit play-check play bench shots replay-check editor editor-shot clean
 
 help:
-	@sed -n '2,5p' Makefile | sed 's/^# *//'
+	@sed -n '2,6p' Makefile | sed 's/^# *//'
 
 ## Set-up -------------------------------------------------------------------
 $(VENV)/.installed: requirements.txt
@@ -68,8 +69,14 @@ test: setup
 	echo "== gdlint"; if $(GDLINT) $(GD_FILES); then lnt=1; else lnt=0; status=1; fi; \
 	echo "== test suites (headless, fixed 60 Hz)"; rm -f out/junit.xml; \
 	$(VENV)/bin/python tools/run_tests.py --parallel 2 --junit-xml out/junit.xml || status=1; \
-	$(PYTHON) tools/summary.py out/junit.xml $$fmt $$lnt || status=1; \
+	echo "== the editor runs the game (headless editor, F6, debugger)"; \
+	if tools/editor_play_check.sh; then play=1; else play=0; status=1; fi; \
+	$(PYTHON) tools/summary.py out/junit.xml $$fmt $$lnt "editor play check=$$play" || status=1; \
 	exit $$status
+
+# The editor plays a scene and the game answers over the debugger (tools/editor_play_check.sh).
+play-check: setup
+	tools/editor_play_check.sh
 
 ## Running ------------------------------------------------------------------
 play: setup
@@ -96,6 +103,11 @@ shots: setup
 			-- --scene=res://$$scene --out=out --pictures >out/shots.log 2>&1; status=$$?; \
 		grep -E '^tour|ERROR' out/shots.log; [ $$status = 0 ] || exit $$status; \
 	done
+
+# The editor on this project (F5 runs the course, F6 the open scene). Without a display it runs
+# under Xvfb: reach it with a VNC server or take pictures (make editor-shot).
+editor: setup
+	$(GODOT_SH) --gfx --path . --editor $(if $(DISPLAY),,--rendering-driver opengl3)
 
 # A picture of the editor with the replay dock open: EDITOR_SHOT=<png> REPLAY=<file>
 # [SCENE=res://…] [FRAME=n].

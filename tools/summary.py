@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Prints the closing line of `make test`: `N passed, N failed`.
 
-Usage: summary.py <junit.xml> <format_ok 0|1> <lint_ok 0|1>
-The format check and the lint each count as one check; every test case of the
-JUnit report counts as one. Exits non-zero when anything failed or the report
+Usage: summary.py <junit.xml> <format_ok 0|1> <lint_ok 0|1> ["<name>=0|1" ...]
+The format check, the lint and each further named check (e.g. "editor play
+check=1") count as one check; every test case of the JUnit report counts as one. Exits non-zero when anything failed or the report
 is missing.
 """
 import sys
@@ -18,6 +18,13 @@ def main() -> int:
         print("FAILED gdformat --check (run `make format`)")
     if not lint_ok:
         print("FAILED gdlint")
+    for check in sys.argv[4:]:
+        name, _, ok = check.rpartition("=")
+        if ok == "1":
+            passed += 1
+        else:
+            failed += 1
+            print(f"FAILED {name or check}")
     skipped = 0
     try:
         root = ET.parse(path).getroot()

@@ -4,8 +4,10 @@ extends EditorDebuggerPlugin
 ## requests (pause recording, save the captured span) back to the game.
 ##
 ## Messages (prefix [code]ultraversal[/code]): game → editor [code]ultraversal:frame[/code]
-## (a compact frame, see [method UltraReplayRecorder.live_message]) and
-## [code]ultraversal:saved[/code] [path]; editor → game [code]ultraversal:live[/code] [bool],
+## (a compact frame, see [method UltraReplayRecorder.live_message]),
+## [code]ultraversal:saved[/code] [path] and [code]ultraversal:hello[/code] [] (a recorder is
+## ready: it is answered with [code]ultraversal:live[/code]); editor → game
+## [code]ultraversal:live[/code] [bool],
 ## [code]ultraversal:recording[/code] [bool], [code]ultraversal:save[/code] [].
 
 const PREFIX := "ultraversal"
@@ -20,12 +22,17 @@ func _has_capture(prefix: String) -> bool:
 	return prefix == PREFIX
 
 
-func _capture(message: String, data: Array, _session_id: int) -> bool:
+func _capture(message: String, data: Array, session_id: int) -> bool:
 	match message:
 		"ultraversal:frame":
 			var frame := UltraReplayRecorder.frame_from_live_message(data)
 			if frame != null and dock != null and dock.has_method("add_live_frame"):
 				dock.call("add_live_frame", frame)
+			return true
+		"ultraversal:hello":
+			var session := get_session(session_id)
+			if session != null and session.is_active():
+				session.send_message("ultraversal:live", [true])
 			return true
 		"ultraversal:saved":
 			if saved_callback.is_valid() and not data.is_empty():

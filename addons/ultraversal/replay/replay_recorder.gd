@@ -82,6 +82,9 @@ func _ready() -> void:
 	if EngineDebugger.is_active() and not EngineDebugger.has_capture("ultraversal"):
 		EngineDebugger.register_message_capture("ultraversal", _on_editor_message)
 		_owns_capture = true
+		# The editor's first "live" may have come before this capture existed (the game connects
+		# to the debugger before its scene is ready): ask for it again.
+		EngineDebugger.send_message("ultraversal:hello", [])
 
 
 func _exit_tree() -> void:
