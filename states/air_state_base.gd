@@ -1,7 +1,7 @@
 @tool
 class_name ParkourAirState
 extends ParkourState
-## Base of Jumping and Falling (SPEC §8.5, §8.6): gravity, and air control on top of a
+## Base of Jumping and Falling [3.2.5], [3.2.6]: gravity, and air control on top of a
 ## horizontal velocity that damps away.
 ##
 ## On enter the horizontal velocity becomes [member base_velocity_h]. Every frame it damps

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourCrawling
 extends ParkourState
-## Crawling (SPEC §8.14, thesis 3.3.4): on all fours through low places (vents, caves), each
+## Crawling [3.3.4]: on all fours through low places (vents, caves), each
 ## limb stepping on its own (entered by the Crawl ability).
 ##
 ## Every limb is either a [ParkourCrawling.GroundedLimbData] (planted) or a

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourCrouching
 extends ParkourStationaryState
-## Crouching (SPEC §8.10): standing still, crouched. The same floor logic as Default, a lower
+## Crouching [3.2.10]: standing still, crouched. The same floor logic as Default, a lower
 ## pose and shorter colliders; stands up (→ Default) once crouch is released and there is head
 ## room (the [UltraCrouchingHelper] checks it every frame).
 ##

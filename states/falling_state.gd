@@ -1,7 +1,7 @@
 @tool
 class_name ParkourFalling
 extends ParkourAirState
-## Falling (SPEC §8.6): gravity up to a terminal speed, air control, and a floor search ahead
+## Falling [3.2.6]: gravity up to a terminal speed, air control, and a floor search ahead
 ## of this frame's fall; a floor the feet can stand on → LandingContact.
 ##
 ## The floor rays run from [member floor_ray_cast_start_y_offset] above the body to

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourGrinding
 extends ParkourState
-## Grinding (SPEC §8.4): skidding to a stop from a run, one foot leading.
+## Grinding [3.2.4]: skidding to a stop from a run, one foot leading.
 ##
 ## On enter it notes the direction of motion and the body's yaw; the leading foot and whether
 ## the player looks back (four poses) follow from them and the look. Every frame: input →

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourJumping
 extends ParkourAirState
-## Jumping (SPEC §8.5): up at [member jump_strength], slowing under gravity; at the top
+## Jumping [3.2.5]: up at [member jump_strength], slowing under gravity; at the top
 ## (vertical velocity below zero) → Falling.
 ##
 ## On enter, a jump in the direction the player already runs gets [member forward_boost]

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourLandingContact
 extends ParkourState
-## LandingContact (SPEC §8.7): the moment the feet touch down after a fall.
+## LandingContact [3.2.7]: the moment the feet touch down after a fall.
 ##
 ## A landing no faster than [member excessive_y_velocity_threshold] goes on to Moving at once
 ## (abilities such as LandSoftly may switch first: they run before the state). A faster one

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourLandingHarshly
 extends ParkourState
-## LandingHarshly (SPEC §8.8): a hard landing: the body folds for a fixed time (the
+## LandingHarshly [3.2.8]: a hard landing: the body folds for a fixed time (the
 ## TimeDuration helper's duration), then → Crouching. The body does not move.
 
 

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourLandingSoftly
 extends ParkourState
-## LandingSoftly (SPEC §8.9): a controlled landing that rolls the fall into a step forward
+## LandingSoftly [3.2.9]: a controlled landing that rolls the fall into a step forward
 ## (entered by the LandSoftly ability). For the TimeDuration helper's duration the body moves
 ## [code]pos = lerp(p0, p0 + dir × C(1), C(1 − t_left / t_total))[/code], C =
 ## [member body_movement_curve]; then → Moving at [code]dir × exit_speed[/code].

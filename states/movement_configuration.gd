@@ -1,7 +1,7 @@
 @tool
 class_name ParkourMovementConfiguration
 extends Resource
-## How one gait moves (SPEC §8.2, MovementConfiguration): the walk and the run each have one.
+## How one gait moves (MovementConfiguration [3.2.2]): the walk and the run each have one.
 ##
 ## Speeds in m/s, smoothness values are [UltraDamping] rates (halvings per second).
 

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourMoving
 extends ParkourState
-## Moving (SPEC §8.2): walking and running on flat and sloped ground, animated by the gait.
+## Moving [3.2.2]: walking and running on flat and sloped ground, animated by the gait.
 ##
 ## [member walk_configuration] or, when [member allow_running] and the input points forward or
 ## sideways, [member run_configuration] sets the speeds. The logic runs in phases:

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourRolling
 extends ParkourState
-## Rolling (SPEC §8.12): a forward roll, from a crouch (the Roll ability) or to take the speed
+## Rolling [3.3.2]: a forward roll, from a crouch (the Roll ability) or to take the speed
 ## out of a hard landing (LandRoll). Then → Crouching.
 ##
 ## On enter the body's yaw takes the look's. For the TimeDuration helper's duration the body

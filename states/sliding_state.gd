@@ -1,7 +1,7 @@
 @tool
 class_name ParkourSliding
 extends ParkourState
-## Sliding (SPEC §8.13, thesis 3.3.3): a low slide on the back that passes under obstacles and
+## Sliding [3.3.3]: a low slide on the back that passes under obstacles and
 ## keeps its speed down a slope (entered by the Slide ability from Moving).
 ##
 ## Every physics frame a row of vertical rays across the motion ([member ray_count] rays,

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourStationaryState
 extends ParkourState
-## Base of the states that stand still (Default, Crouching; SPEC §8.1): the speed damps to zero
+## Base of the states that stand still (Default, Crouching; [3.2.1]): the speed damps to zero
 ## and the feet find the floor with a [UltraFloorMatrix].
 ##
 ## Every physics frame: [code]velocity_h[/code] damps to zero ([member stop_smoothness]), nine

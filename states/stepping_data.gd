@@ -1,7 +1,7 @@
 @tool
 class_name ParkourSteppingData
 extends Resource
-## What the step detector found for the Stepping state (SPEC §8.3): where the body can stand
+## What the step detector found for the Stepping state [3.2.3]: where the body can stand
 ## after the step. Shared by the ParkourDetectStep ability and the Stepping state of one player
 ## (keep it local to the scene: it holds that player's runtime values).
 

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourStepping
 extends ParkourState
-## Stepping (SPEC §8.3): a step up onto (or over) a small obstacle without breaking the gait.
+## Stepping [3.2.3]: a step up onto (or over) a small obstacle without breaking the gait.
 ##
 ## On enter the body's path runs from where it is to the detector's nearest target
 ## ([member stepping_data]); the duration is

@@ -1,7 +1,7 @@
 @tool
 class_name ParkourVaultData
 extends Resource
-## What the Vault ability found for the Vaulting state (SPEC §8.11): where the hands go on the
+## What the Vault ability found for the Vaulting state [3.3.1]: where the hands go on the
 ## obstacle and which way the vault goes. Shared by the ParkourVault ability and the Vaulting
 ## state of one player (keep it local to the scene: it holds that player's runtime values).
 ##

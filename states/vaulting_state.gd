@@ -1,7 +1,7 @@
 @tool
 class_name ParkourVaulting
 extends ParkourState
-## Vaulting (SPEC §8.11): a "monkey" vault over an obstacle, hands planted where the Vault
+## Vaulting [3.3.1]: a "monkey" vault over an obstacle, hands planted where the Vault
 ## ability found them ([member vault_data]).
 ##
 ## On enter the start (the body's position) and the end

@@ -1,12 +1,12 @@
 extends SceneTree
-## Writes the driver-layer preset of every basic movement state (drivers/states/*.tres, SPEC §8
+## Writes the driver-layer preset of every basic movement state (drivers/states/*.tres, [3.2]
 ## with the thesis' numbers) and the walk and run movement configurations
 ## (drivers/movement/*.tres).
 ##
 ## Run once to (re)create them:
 ## [code]tools/godot.sh --headless -s tools/make_state_presets.gd[/code].
 ## After that the .tres files are the source: tweak them in the inspector, live. Numbers in
-## [code]{}[/code] in the SPEC are the thesis'; "{damp}" without a number is the damping
+## [code]{}[/code] in the comments are the thesis'; "{damp}" without a number is the damping
 ## function's default smoothness (20 halvings per second).
 
 const STATES := "res://drivers/states/"
@@ -184,7 +184,7 @@ func _crouching() -> UltraDriverLayerSet:
 #endregion
 
 
-#region Vaulting and Rolling (SPEC §8.11, §8.12)
+#region Vaulting and Rolling [3.3.1], [3.3.2]
 # The thesis gives the drivers' structure; the curves' numbers are this port's (the thesis
 # shows the poses only as pictures).
 func _save_vault_and_roll() -> int:
@@ -257,7 +257,7 @@ func _fti_f(
 
 
 #region Slide and Crawl (issue 5)
-## Sliding and Crawling (SPEC §8.13, §8.14): their presets, kept apart so the block merges on
+## Sliding and Crawling [3.3.3], [3.3.4]: their presets, kept apart so the block merges on
 ## its own.
 func _save_slide_crawl() -> int:
 	var failed := 0

@@ -195,7 +195,7 @@ func _state(
 	return state
 
 
-#region Vaulting and Rolling (SPEC §8.11, §8.12)
+#region Vaulting and Rolling [3.3.1], [3.3.2]
 ## Adds the Vault, Roll and LandRoll abilities and the Vaulting and Rolling states.
 func _add_vault_and_roll(abilities: Node, states: Node) -> void:
 	var vault_data := ParkourVaultData.new()
@@ -261,7 +261,7 @@ func _ranged_curve(pairs: Array) -> Curve:
 
 
 #region Slide and Crawl (issue 5)
-## Adds the Slide and Crawl abilities and the Sliding and Crawling states (SPEC §8.13, §8.14),
+## Adds the Slide and Crawl abilities and the Sliding and Crawling states [3.3.3], [3.3.4],
 ## each with a low capsule (kept in the scene): the slide's under a 0.9 m bar, the crawl's in a
 ## 0.6 m vent.
 func _add_slide_crawl(abilities: Node, states: Node) -> void:

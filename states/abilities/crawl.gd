@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/ability.svg")
 class_name ParkourCrawl
 extends UltraAbility
-## Crawls (SPEC §8.14): movement input while Crouching → Crawling at once; from Default or
+## Crawls [3.3.4]: movement input while Crouching → Crawling at once; from Default or
 ## Moving, movement input with crouch held → Crawling.
 ##
 ## Put it after Crouch and Move among the abilities: it overrides their queued switches.

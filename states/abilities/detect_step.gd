@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/ability.svg")
 class_name ParkourDetectStep
 extends UltraAbility
-## The Stepping detector (SPEC §9): while Moving, looks ahead along the motion for a small rise
+## The Stepping detector [3.2.3]: while Moving, looks ahead along the motion for a small rise
 ## the body can step onto; found → its top goes into [member stepping_data] and the state
 ## switches to Stepping.
 ##

@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/ability.svg")
 class_name ParkourLandRoll
 extends UltraAbility
-## Rolls out of a hard landing (SPEC §8.12): roll pressed while Falling or in LandingContact
+## Rolls out of a hard landing [3.3.2]: roll pressed while Falling or in LandingContact
 ## starts a grace timer of [member max_duration_after_input]; while it runs, a LandingContact
 ## faster than its critical vertical speed (the one that would end in LandingHarshly) →
 ## Rolling instead.

@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/ability.svg")
 class_name ParkourLandSoftly
 extends UltraAbility
-## Lands softly (SPEC §8.9): crouch held at touch-down (LandingContact) of a landing that is not
+## Lands softly [3.2.9]: crouch held at touch-down (LandingContact) of a landing that is not
 ## excessive → LandingSoftly.
 
 

@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/ability.svg")
 class_name ParkourRoll
 extends UltraAbility
-## Rolls from a crouch (SPEC §8.12): in a crouched state (one with a Crouching helper, such as
+## Rolls from a crouch [3.3.2]: in a crouched state (one with a Crouching helper, such as
 ## Crouching), forward pressed a second time within [member max_double_tap_delay] → Rolling.
 ##
 ## A press is the forward input ([code]movement.y[/code]) rising past [member press_threshold];

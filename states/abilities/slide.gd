@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/ability.svg")
 class_name ParkourSlide
 extends UltraAbility
-## Slides (SPEC §8.13): slide pressed while Moving at [member min_speed] or faster → Sliding.
+## Slides [3.3.3]: slide pressed while Moving at [member min_speed] or faster → Sliding.
 ##
 ## Reads the [code]slide[/code] action itself (ReceiveInput has no slide field), and only while
 ## the ReceiveInput ability is enabled, so disabling input stops it too.

@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/ability.svg")
 class_name ParkourVault
 extends UltraAbility
-## Vaults (SPEC §8.11, a "monkey" vault): while Jumping with forward input, two ray arrays look
+## Vaults ([3.3.1], a "monkey" vault): while Jumping with forward input, two ray arrays look
 ## for the hands' places on an obstacle ahead; a sphere shape cast at the body and a sphere
 ## motion cast along the vault's path (its rise over the hands, then its glide: [method path_legs])
 ## prove there is room; then the hands go into [member vault_data] and the state switches to

@@ -1,5 +1,5 @@
 extends UltraTest
-## FloorMatrix (SPEC §8.1): the pure choice of the feet's cells, its numbers, the ring geometry,
+## FloorMatrix [3.2.1]: the pure choice of the feet's cells, its numbers, the ring geometry,
 ## and the matrix on a real 20° slope.
 
 const FLAT := Vector3.UP

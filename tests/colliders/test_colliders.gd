@@ -1,5 +1,5 @@
 extends UltraTest
-## Dynamic colliders (SPEC §2): the slot formula, shape owners per body, and a state's colliders
+## Dynamic colliders [2.3.3]: the slot formula, shape owners per body, and a state's colliders
 ## registered disabled, enabled on enter, disabled on exit.
 
 const ProbeState := preload("res://tests/player/fixtures/probe_state.gd")

@@ -29,7 +29,7 @@ const TOWER_HEIGHT := 6.0
 ## The look pitch after a teleport, radians (a little down, so the rays are in view).
 const LOOK_PITCH := -0.3
 ## The stations, in key order: name, the move's state, what to press, which casts decide it,
-## and the rule they follow (the thesis', SPEC §8.11–8.14).
+## and the rule they follow (the thesis' [3.3.1]–[3.3.4]).
 const STATIONS: Array[Dictionary] = [
 	{
 		"name": "Vault",

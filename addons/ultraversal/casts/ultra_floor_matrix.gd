@@ -1,7 +1,7 @@
 class_name UltraFloorMatrix
 extends RefCounted
 ## Where the feet can stand: 9 vertical rays around the body and the thesis' choice of a pair of
-## cells for the feet (state Default, SPEC §8.1).
+## cells for the feet (state Default, [3.2.1]).
 ##
 ## The cells form a 3 × 3 matrix in the body's space, index [code]x + 3 · z[/code] with x and z in
 ## 0..2 (x: left → right, z: front → back). The centre (index 4) is under the body; the other 8

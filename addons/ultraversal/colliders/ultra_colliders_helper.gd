@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/helper.svg")
 class_name UltraCollidersHelper
 extends UltraComponentHelper
-## Gives its state a set of colliders (SPEC §2): registered and disabled when the state is ready,
+## Gives its state a set of colliders [2.3.3]: registered and disabled when the state is ready,
 ## enabled on enter, disabled on exit, moved whenever the body parts move.
 ##
 ## Put it under a state of a body ([CollisionObject3D] entity) and set [member collider_set].

@@ -1,7 +1,7 @@
 @tool
 class_name UltraPlayerCollider
 extends Resource
-## One collision shape of the player that follows a body part (SPEC §2): a sphere on the head, a
+## One collision shape of the player that follows a body part [2.3.3]: a sphere on the head, a
 ## capsule on the torso …
 ##
 ## The shape's transform relative to the body is

@@ -1,7 +1,7 @@
 @tool
 class_name UltraPlayerColliderSet
 extends Resource
-## The colliders of one state (SPEC §2): for example a sphere on the head and a capsule on the
+## The colliders of one state [2.3.3]: for example a sphere on the head and a capsule on the
 ## torso while standing, a low box while sliding.
 ##
 ## [method register] gives a body one shape owner per collider, all held by the returned

@@ -1,6 +1,6 @@
 class_name UltraDebugOverlay
 extends Control
-## The debug overlay (SPEC §5): two panels built from a replay frame — live or played back.
+## The debug overlay [2.6.4]: two panels built from a replay frame — live or played back.
 ##
 ## Main panel: [b]Game[/b] (frame rate, physics frame, time), [b]Player[/b] (state, abilities,
 ## position, velocity, look, the state's own lines) and [b]Replay[/b] (how much the debug replay

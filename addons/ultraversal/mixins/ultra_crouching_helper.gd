@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/helper.svg")
 class_name UltraCrouchingHelper
 extends UltraPlayerHelper
-## The Crouching mixin (SPEC §6): stands the player up when there is head room and crouch is not
+## The Crouching mixin [3.1.2]: stands the player up when there is head room and crouch is not
 ## held.
 ##
 ## Every physics frame (post slot) it sweeps [member stand_up_check_shape] from

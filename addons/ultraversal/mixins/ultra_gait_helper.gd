@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/gait.svg")
 class_name UltraGaitHelper
 extends UltraPlayerHelper
-## The Gait mixin (SPEC §6): walk and run animations from curves, blended by speed, written as
+## The Gait mixin [3.1.4]: walk and run animations from curves, blended by speed, written as
 ## targets of the state's animator channels.
 ##
 ## It samples [member walk_animation] and [member run_animation] at the state's gait

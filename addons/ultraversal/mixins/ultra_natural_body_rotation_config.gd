@@ -1,7 +1,7 @@
 @tool
 class_name UltraNaturalBodyRotationConfig
 extends Resource
-## How the body turns after the look (SPEC §6, NaturalBodyRotation): the head turns freely
+## How the body turns after the look (NaturalBodyRotation [3.1.5]): the head turns freely
 ## within a soft angle, past it the body follows, and it never lags more than a hard angle.
 ##
 ## [method follow] is the whole rule, pure: tested directly and shared by every state.

@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/helper.svg")
 class_name UltraNaturalBodyRotationHelper
 extends UltraPlayerHelper
-## The NaturalBodyRotation mixin (SPEC §6): the player's [member UltraPlayer.body_y_rotation]
+## The NaturalBodyRotation mixin [3.1.5]: the player's [member UltraPlayer.body_y_rotation]
 ## follows its look yaw ([code]look_angle.x[/code]) the way a person turns.
 ##
 ## On enter the target is the look yaw (the body turns to face where the player looks). Each

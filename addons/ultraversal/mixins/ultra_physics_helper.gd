@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/helper.svg")
 class_name UltraPhysicsHelper
 extends UltraComponentHelper
-## The Physics mixin (SPEC §6): moves the body with [method CharacterBody3D.move_and_slide] after
+## The Physics mixin [3.1.6]: moves the body with [method CharacterBody3D.move_and_slide] after
 ## its state's physics logic.
 ##
 ## The state sets [member CharacterBody3D.velocity] in its [code]_component_physics_process[/code];

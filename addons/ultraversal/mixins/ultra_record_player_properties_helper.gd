@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/helper.svg")
 class_name UltraRecordPlayerPropertiesHelper
 extends UltraPlayerHelper
-## The RecordPlayerProperties mixin (SPEC §6): after each physics frame, stores the player's
+## The RecordPlayerProperties mixin [3.1.8]: after each physics frame, stores the player's
 ## global position and velocity as [member UltraPlayer.previous_position] and
 ## [member UltraPlayer.previous_velocity], which the next frame's logic reads.
 ##

@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/helper.svg")
 class_name UltraTimeDurationHelper
 extends UltraComponentHelper
-## The TimeDuration mixin (SPEC §6): a countdown of [member duration] seconds that restarts each
+## The TimeDuration mixin [3.1.7]: a countdown of [member duration] seconds that restarts each
 ## time its state enters.
 ##
 ## [member time_left] starts at [member duration] on enter and drops by the frame's delta at the

@@ -2,7 +2,7 @@
 @icon("res://addons/ultraversal/icons/helper.svg")
 class_name UltraUsesGaitStateHelper
 extends UltraPlayerHelper
-## The UsesGaitState mixin (SPEC §6): carries one [UltraGaitState] across the states that walk.
+## The UsesGaitState mixin [3.1.3]: carries one [UltraGaitState] across the states that walk.
 ##
 ## Before its state enters it looks at the state being left: if that state has a UsesGaitState
 ## helper too, this one takes over its [member gait_state] (the cycle goes on where it was, so a

@@ -1,7 +1,8 @@
 @icon("res://addons/ultraversal/icons/player.svg")
 class_name UltraPlayer
 extends CharacterBody3D
-## The parkour player's body: the entity its states and abilities share (SPEC §7).
+## The parkour player's body: the entity its states and abilities share (the thesis' appendix,
+## Player; docs/DESIGN.md#appendix-player).
 ##
 ## It holds what every state reads and writes — velocity split into horizontal and vertical, the
 ## body's yaw and the look angle, the frame's movement input, the previous position — and the

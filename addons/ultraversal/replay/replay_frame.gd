@@ -2,7 +2,7 @@ class_name UltraReplayFrame
 extends RefCounted
 ## One recorded physics frame: the model's pose (enough to play it back) and optional debug data.
 ##
-## The three parts of a frame (SPEC §5): [i]model data[/i] (body position, the model's placement
+## The three parts of a frame [2.6.1]: [i]model data[/i] (body position, the model's placement
 ## (its skeleton's global transform: where it stands and which way it faces), every bone's local
 ## pose, camera transform and FOV), [i]player data[/i] and [i]game data[/i] (debug: state, input,
 ## casts, errors, …). Debug data is plain data only — numbers, strings, booleans, arrays and

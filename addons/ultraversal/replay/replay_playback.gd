@@ -3,7 +3,7 @@ class_name UltraReplayPlayback
 extends Node
 ## Plays a replay back on an [UltraReplayPlayer]: one frame per physics frame, pause, seek, step.
 ##
-## At the end it pauses and seeks back to the first frame (SPEC §5). It runs while the game is
+## At the end it pauses and seeks back to the first frame [2.6.2]. It runs while the game is
 ## paused ([constant Node.PROCESS_MODE_ALWAYS]), so the live scene can be frozen underneath.
 
 ## Emitted whenever a frame is shown (playing, seeking or stepping).

@@ -1,6 +1,6 @@
 class_name UltraReplayUI
 extends Control
-## The playback bar (SPEC §5, fig. 2.14): exit, copy errors, pause, step, a seek slider, the
+## The playback bar ([2.6.3], fig. 2.14): exit, copy errors, pause, step, a seek slider, the
 ## current time and frame with the totals, the camera mode and the debug options.
 ##
 ## Built in code and bound to an [UltraReplayPlayback] and an [UltraReplayCamera]; it runs while
