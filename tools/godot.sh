@@ -184,17 +184,21 @@ patch_godot() {
 	if [ -x "$patched" ] && [ "$(cat "$stamp" 2>/dev/null)" = "$want" ]; then
 		return 0
 	fi
-	find_patchelf || return 1
+	# A failed attempt is not repeated on every start (remove the file to try again).
+	[ "$(cat "$patched.failed" 2>/dev/null)" = "$want" ] && return 1
+	find_patchelf || { echo "$want" >"$patched.failed"; return 1; }
 	local tmp="$patched.tmp.$$"
 	if cp "$prefix/usr/bin/godot" "$tmp" &&
 		"${patchelf_cmd[@]}" --set-interpreter "$loader" --force-rpath --set-rpath "$libs" "$tmp" >&2 &&
 		version_ok env "LD_LIBRARY_PATH=$system_libc:$libs" "$tmp"; then
 		mv -f "$tmp" "$patched"
 		echo "$want" >"$stamp.tmp.$$" && mv -f "$stamp.tmp.$$" "$stamp"
+		rm -f "$patched.failed"
 		log "made $patched (its interpreter is the copy's loader)"
 		return 0
 	fi
 	rm -f "$tmp"
+	echo "$want" >"$patched.failed"
 	return 1
 }
 
@@ -204,7 +208,7 @@ private_godot() {
 	if patch_godot; then
 		godot_cmd=("${patched_cmd[@]}")
 	else
-		log "could not make $patched with patchelf; starting Godot through its loader (the editor's Play will not work)"
+		log "no $patched (patchelf failed; to retry, remove $patched.failed): starting Godot through its loader, so the editor cannot run the game (F5/F6)"
 		godot_cmd=("${loader_cmd[@]}")
 	fi
 }
