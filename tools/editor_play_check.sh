@@ -9,10 +9,14 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 home="$(mktemp -d)"
 trap '[ -n "${PLAY_CHECK_KEEP:-}" ] || rm -rf "$home"' EXIT
 log="$home/editor.log"
+# In a session of its own, so that a game the editor left behind is stopped with it.
 XDG_CONFIG_HOME="$home/config" XDG_DATA_HOME="$home/data" XDG_CACHE_HOME="$home/cache" \
-	timeout -k 10 "${PLAY_CHECK_TIMEOUT:-240}" "$here/tools/godot.sh" --headless --editor \
-	--path "$here" --script res://tests/editor/play_check/editor_play_check.gd >"$log" 2>&1
+	setsid timeout -k 10 "${PLAY_CHECK_TIMEOUT:-240}" "$here/tools/godot.sh" --headless --editor \
+	--path "$here" --script res://tests/editor/play_check/editor_play_check.gd >"$log" 2>&1 &
+session=$!
+wait "$session"
 status=$?
+kill -TERM -- "-$session" 2>/dev/null
 grep -E '^\[play check\]|SCRIPT ERROR|^ERROR' "$log"
 if [ "$status" -ne 0 ]; then
 	[ "$status" -eq 124 ] && echo "[play check] FAILED: timed out"
