@@ -17,7 +17,8 @@ session=$!
 wait "$session"
 status=$?
 kill -TERM -- "-$session" 2>/dev/null
-grep -E '^\[play check\]|SCRIPT ERROR|^ERROR' "$log"
+# The editor's own errors, but not the leak report of an editor that quits from a script.
+grep -E '^\[play check\]|SCRIPT ERROR|^ERROR' "$log" | grep -Ev 'at exit|were leaked'
 if [ "$status" -ne 0 ]; then
 	[ "$status" -eq 124 ] && echo "[play check] FAILED: timed out"
 	echo "[play check] the editor's output (last 40 lines):"
