@@ -1,0 +1,75 @@
+@tool
+@icon("res://addons/ultraversal/icons/ability.svg")
+class_name ParkourWallJump
+extends UltraAbility
+## Jumps off a wall [3.3] (design: docs/DESIGN.md, "Ledges and walls"): jump pressed while
+## Clinging (without forward input, which climbs, or back input, which drops), or while Jumping,
+## Falling or WallJumping with a near-vertical wall close in front → WallJumping, pushed away
+## from that wall.
+##
+## In the air the wall is found by one forward ray at chest height ([code]wall_jump/wall[/code],
+## [member wall_ray_height], [member wall_ray_length]); it is cast only on the frame jump is
+## pressed, so the ability costs nothing otherwise. A wall leaning more than
+## [member max_wall_angle] is refused and its ray marked failed. The wall's normal and collider
+## go into [member ledge_data] for the WallJumping state.
+
+@export_group("Ledge")
+## Where the wall goes (the WallJumping state reads the same resource).
+@export var ledge_data: ParkourLedgeData
+@export_group("Wall in the air")
+## Height of the forward ray above the feet, metres.
+@export_range(0.0, 2.5, 0.01, "suffix:m") var wall_ray_height := 1.1
+## How far ahead of the body's origin the ray reaches, metres.
+@export_range(0.1, 2.0, 0.01, "suffix:m") var wall_ray_length := 0.7
+## How far from horizontal the wall's normal may lean.
+@export_range(0.0, 60.0, 0.1, "radians_as_degrees") var max_wall_angle := deg_to_rad(20.0)
+@export_group("Input")
+## Forward input at or above this climbs instead (Clinging).
+@export_range(0.0, 1.0, 0.01) var min_forward_input := 0.5
+## Backward input at or above this drops instead (Clinging).
+@export_range(0.0, 1.0, 0.01) var min_back_input := 0.5
+
+
+func _component_physics_process(_delta: float) -> void:
+	var input := ParkourReceiveInput.of(self)
+	if input == null or not input.jump_pressed or ledge_data == null:
+		return
+	var state := current_state
+	var player := entity as UltraPlayer
+	if player == null:
+		return
+	if state is ParkourClinging:
+		if player.movement.y >= min_forward_input or player.movement.y <= -min_back_input:
+			return
+		queue_state_switch(ParkourWallJumping, QueuePolicy.OVERWRITE)
+		return
+	if not (state is ParkourJumping or state is ParkourFalling or state is ParkourWallJumping):
+		return
+	var wall := find_wall(player)
+	if wall == null:
+		return
+	ledge_data.wall_normal = Vector3(wall.normal.x, 0.0, wall.normal.z).normalized()
+	ledge_data.edge_direction = ParkourLedgeData.edge_direction_of(ledge_data.wall_normal)
+	ledge_data.wall_point = wall.point
+	ledge_data.collider = wall.collider
+	queue_state_switch(ParkourWallJumping, QueuePolicy.OVERWRITE)
+
+
+## The wall close in front of [param player] (one recorded forward ray), or [code]null[/code].
+func find_wall(player: UltraPlayer) -> UltraCastRecord:
+	var from := player.global_position + Vector3.UP * wall_ray_height
+	var to := from + player.direction_vector * wall_ray_length
+	var record := player.ray_cast(from, to, false, true, "wall_jump/wall")
+	if not record.hit:
+		return null
+	if not ParkourCatchLedge.is_wall(record.normal, max_wall_angle):
+		record.hit_intended = false
+		return null
+	return record
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := super()
+	if ledge_data == null:
+		warnings.append("Set Ledge Data: the resource the WallJumping state reads the wall from.")
+	return warnings
