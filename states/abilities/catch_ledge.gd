@@ -14,9 +14,9 @@ extends UltraAbility
 ## [member ParkourLedgeData.grip_inset]), one per hand,
 ## from above the reach band; each must land on the top (not start inside the wall: a wall
 ## taller than the reach) no steeper than [member max_surface_steepness], at most
-## [member max_reach] above the feet and at least [member min_reach] above the feet or above
-## the ground the player left (and never lower than [member min_above_feet] above the feet).
-## Lower tops are the Vault's.
+## [member max_reach] and at least [member min_above_feet] above the feet; while Jumping (when
+## the Vault competes) also at least [member min_reach] above the feet or above the ground the
+## jump left: lower tops are the Vault's.
 ## [br]3. [code]ledge/hands_room[/code]: a sphere just above the edge must be free.
 ## [br]A ledge let go of by a drop or a wall jump is not caught again within
 ## [member ParkourLedgeData.no_catch_window].
@@ -196,7 +196,10 @@ func _find_top(player: UltraPlayer, at: Vector3, feet_y: float, id: String) -> U
 		record.inside
 		or not record.is_within_steepness(max_surface_steepness)
 		or not is_in_reach(record.point.y, feet_y, min_above_feet, max_reach)
-		or not is_high_enough(record.point.y, feet_y, ground_y, min_reach)
+		or (
+			current_state is ParkourJumping
+			and not is_high_enough(record.point.y, feet_y, ground_y, min_reach)
+		)
 	):
 		# Recorded as failed: a top is there but out of reach, or too steep.
 		record.hit_intended = false
