@@ -1,0 +1,125 @@
+extends LedgeStatesTest
+## WallJump and WallJumping (a shaft climbed from wall to wall) and HangingRecovering (a hard
+## catch swings and settles).
+
+## The shaft's walls' height, metres.
+const SHAFT_TOP := 6.0
+## The near wall's face (the player starts looking at it).
+const NEAR_FACE_Z := -0.45
+## The far wall's face, behind the player.
+const FAR_FACE_Z := 1.05
+
+
+func _add_shaft() -> Array[StaticBody3D]:
+	var near := add_wall(SHAFT_TOP, NEAR_FACE_Z, 3.0)
+	var far := level.add_box(
+		Vector3(3.0, SHAFT_TOP, 1.0), Vector3(0, SHAFT_TOP * 0.5, FAR_FACE_Z + 0.5)
+	)
+	return [near, far]
+
+
+func test_a_two_wall_shaft_is_climbed_by_wall_jumps_and_a_final_catch() -> void:
+	level.add_floor()
+	var walls := _add_shaft()
+	await spawn(Vector3.ZERO)
+	var caught := false
+	for i in 60:
+		await tap(&"jump")
+		await step_physics(3)
+		for wall in walls:
+			assert_out_of(wall, "frame %d in %s" % [i * 4, state()])
+		if states.has("CatchingLedge"):
+			caught = await step_until(on_ledge, 30)
+			break
+	assert_true(caught, "catches the top: %s" % [states])
+	assert_gt(states.count("WallJumping"), 1, "jumps from wall to wall: %s" % [states])
+	assert_almost_eq(ledge().top_height, SHAFT_TOP, 0.02, "the shaft's top")
+	hold(&"move_forward")
+	await tap(&"jump")
+	release_all()
+	await step_physics(70)
+	assert_almost_eq(player.global_position.y, SHAFT_TOP, 0.02, "climbed out on the top")
+	assert_true(state() == "Default" or state() == "Crouching", "on the top: %s" % state())
+	assert_all_finite()
+	assert_bones_finite()
+	assert_no_engine_errors()
+
+
+func test_a_wall_jump_pushes_away_and_turns_body_and_look() -> void:
+	level.add_floor()
+	add_wall(2.2)
+	await spawn(Vector3.ZERO)
+	assert_true(await jump_and_catch(), "catches: %s" % [states])
+	await step_physics(10)
+	assert_eq(state(), "Clinging", "braced: %s" % [states])
+	await tap(&"jump")
+	assert_eq(state(), "WallJumping", "wall-jumps: %s" % [states])
+	var jumping := player.get_node("States/WallJumping") as ParkourWallJumping
+	assert_gt(player.velocity.z, jumping.push_speed * 0.8, "pushed out of the wall (+Z)")
+	assert_gt(player.velocity.y, 0.0, "and up")
+	assert_almost_eq(absf(wrapf(player.body_y_rotation, -PI, PI)), PI, 0.05, "the body faces +Z")
+	assert_almost_eq(absf(wrapf(player.look_angle.x, -PI, PI)), PI, 0.05, "so does the look")
+	await step_physics(40)
+	assert_true(went_through(["WallJumping", "Falling"]), "then falls: %s" % [states])
+	assert_no_engine_errors()
+
+
+func test_no_wall_jump_in_the_air_without_a_wall_in_front() -> void:
+	level.add_floor()
+	await spawn(Vector3.ZERO)
+	watch_casts()
+	await tap(&"jump")
+	await step_physics(10)
+	await tap(&"jump")
+	await step_physics(10)
+	assert_false(states.has("WallJumping"), "no wall: %s" % [states])
+	assert_gt(failed_casts("wall_jump/wall").size(), 0, "the wall ray found nothing")
+
+
+func test_push_velocity_keeps_only_the_input_along_the_wall() -> void:
+	var velocity := ParkourWallJumping.push_velocity(Vector3.BACK, 3.5, 6.0, Vector3(1, 0, -1), 1.0)
+	assert_vector3_near(velocity, Vector3(1, 6, 3.5), 1e-6)
+
+
+func test_a_hard_catch_swings_in_hanging_recovering_before_it_settles() -> void:
+	level.add_floor()
+	add_wall(3.0)
+	# Falls 3 m in 0.8 s while steering 1.2 m towards the wall: at the catch it falls fast.
+	await spawn(Vector3(0, 5.0, 1.2), 1)
+	hold(&"move_forward")
+	var caught := await step_until(func() -> bool: return state() == "CatchingLedge", 60)
+	release_all()
+	assert_true(caught, "catches while falling: %s" % [states])
+	var data := ledge()
+	var recovering := player.get_node("States/CatchingLedge") as ParkourCatchingLedge
+	assert_gt(data.catch_velocity.length(), recovering.recover_speed_threshold, "a hard catch")
+	var offsets: Array[float] = []
+	assert_true(await until_state("HangingRecovering", 20), "recovers: %s" % [states])
+	while state() == "HangingRecovering":
+		await step_physics()
+		offsets.append(UltraAnimationChannels.for_node(player).core_z_offset)
+		assert_bones_finite()
+	assert_true(on_ledge(), "then hangs: %s" % [states])
+	var largest := 0.0
+	for offset in offsets:
+		largest = maxf(largest, absf(offset))
+	assert_gt(largest, 0.02, "the core swings")
+	assert_lt(absf(offsets[-1]), largest * 0.5, "and settles")
+	assert_no_engine_errors()
+
+
+func test_a_gentle_catch_does_not_recover() -> void:
+	level.add_floor()
+	add_wall(2.2)
+	await spawn(Vector3.ZERO)
+	assert_true(await jump_and_catch(), "catches: %s" % [states])
+	assert_false(states.has("HangingRecovering"), "no swing: %s" % [states])
+
+
+func test_swing_is_a_damped_sine() -> void:
+	assert_almost_eq(ParkourHangingRecovering.swing(0.1, 1.0, 2.0, 0.0), 0.0, 1e-6)
+	# t = 0.25 s at 1 Hz: sin = 1, e^(−0.5).
+	assert_almost_eq(ParkourHangingRecovering.swing(0.1, 1.0, 2.0, 0.25), 0.1 * exp(-0.5), 1e-6)
+	assert_almost_eq(ParkourHangingRecovering.swing_amplitude(10.0, 0.012, 0.1), 0.1, 1e-6)
+	assert_almost_eq(ParkourHangingRecovering.swing_amplitude(5.0, 0.012, 0.1), 0.06, 1e-6)
+	assert_almost_eq(ParkourHangingRecovering.swing_amplitude(NAN, 0.012, 0.1), 0.0, 1e-6)
