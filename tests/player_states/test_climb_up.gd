@@ -165,3 +165,23 @@ func test_climb_path_rises_then_goes_forward() -> void:
 	data.set_hands(Vector3(-0.2, 2, -1), Vector3(0.2, 2, -1), Vector3.BACK)
 	assert_vector3_near(ParkourClimbingUp.end_on_top(data, 0.45), Vector3(0, 2, -1.45), 1e-6)
 	assert_almost_eq(ParkourClimbUp.bottom_to_center(CapsuleShape3D.new()), 1.0, 1e-6)
+
+
+func test_the_replay_timeline_shows_the_ledge_states_and_their_casts() -> void:
+	level.add_floor()
+	add_wall(TOP)
+	await spawn(Vector3.ZERO)
+	await climb(60)
+	var recorder := player.get_node("ReplayRecorder") as UltraReplayRecorder
+	var model := UltraTimelineModel.from_replay(recorder.replay)
+	var labels: Array[String] = []
+	for span in model.state_spans:
+		labels.append(span.label)
+	for name: String in ["CatchingLedge", "Clinging", "ClimbingUpTopOut"]:
+		assert_has(labels, name, "the timeline shows %s" % name)
+	var ids: Array[String] = []
+	for frame in recorder.replay.frames():
+		for cast: Dictionary in frame.player.get("casts", []):
+			ids.append(str(cast.get("id", "")))
+	for id: String in ["ledge/top/l", "cling/feet/l", "climb/room"]:
+		assert_has(ids, id, "the replay keeps the %s cast" % id)
