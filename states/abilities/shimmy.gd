@@ -61,29 +61,17 @@ func check_way(player: UltraPlayer, side: float, step: float) -> float:
 		ahead + Vector3.UP * 0.3, ahead + Vector3.DOWN * 0.3, true, true, "shimmy/top"
 	)
 	if not probe.hit or probe.inside or absf(probe.point.y - data.top_height) > max_height_change:
-		probe.hit_intended = false if probe.hit else probe.hit_intended
+		if probe.hit:
+			# Recorded as failed: a surface is there but no edge to hold on to.
+			probe.hit_intended = false
 		return NAN
 	var hand_from := lead + Vector3.UP * 0.08 + data.wall_normal * 0.02
-	if (
-		player
-		. ray_cast(
-			hand_from,
-			hand_from + along * (step + look_ahead + 0.06),
-			false,
-			false,
-			"shimmy/hand_room"
-		)
-		. hit
-	):
+	var hand_to := hand_from + along * (step + look_ahead + 0.06)
+	if player.ray_cast(hand_from, hand_to, false, false, "shimmy/hand_room").hit:
 		return NAN
 	var body_from := player.global_position + Vector3.UP * body_ray_height
-	if (
-		player
-		. ray_cast(
-			body_from, body_from + along * (step + body_ray_length), false, false, "shimmy/body"
-		)
-		. hit
-	):
+	var body_to := body_from + along * (step + body_ray_length)
+	if player.ray_cast(body_from, body_to, false, false, "shimmy/body").hit:
 		return NAN
 	return probe.point.y
 

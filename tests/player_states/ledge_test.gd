@@ -12,11 +12,28 @@ const FOOT_TOLERANCE := 0.03
 
 ## The casts of every physics frame since [method watch_casts].
 var frame_casts: Array[UltraCastRecord] = []
+## Skeleton updates with a non-finite bone since the spawn (checked after every test).
+var non_finite_bone_updates := 0
 
 
 func before_each() -> void:
 	super()
 	frame_casts.clear()
+	non_finite_bone_updates = 0
+
+
+func after_each() -> void:
+	assert_eq(non_finite_bone_updates, 0, "no NaN in any bone on any frame")
+	super()
+
+
+func _capture_extremities(skeleton: Skeleton3D) -> void:
+	super(skeleton)
+	for bone in skeleton.get_bone_count():
+		var pose := skeleton.get_bone_global_pose(bone)
+		if not (pose.origin.is_finite() and pose.basis.x.is_finite() and pose.basis.y.is_finite()):
+			non_finite_bone_updates += 1
+			return
 
 
 ## A wall across the way, its face at [param face_z] facing +Z, its top at [param top],
