@@ -26,7 +26,8 @@ extends UltraAbility
 @export var standing_shape: Shape3D
 ## The body crouched on the top.
 @export var crouched_shape: Shape3D
-## How far onto the top the room is checked, metres (the climb's end).
+## How far onto the top the room is checked, metres, when the player has no climbing state
+## (otherwise the state's own [member ParkourClimbingUp.climb_forward]).
 @export_range(0.0, 1.5, 0.01, "suffix:m") var climb_forward := 0.45
 ## How high above the top the shapes' bottoms are, metres.
 @export_range(0.0, 0.3, 0.005, "suffix:m") var lift := 0.05
@@ -56,19 +57,21 @@ func _component_physics_process(delta: float) -> void:
 	var asked := input.jump_pressed or (hold_duration > 0.0 and held_time >= hold_duration)
 	if not asked or (_refused and not input.jump_pressed):
 		return
-	var room := room_on_top(player)
+	var target: Script = ParkourClimbingUpMuscleUp if from_hanging else ParkourClimbingUpTopOut
+	var room := room_on_top(player, get_state(target) as ParkourClimbingUp)
 	if room < 0:
 		_refused = true
 		return
 	ledge_data.climb_crouched = room == 1
-	var target: Script = ParkourClimbingUpMuscleUp if from_hanging else ParkourClimbingUpTopOut
 	queue_state_switch(target, QueuePolicy.OVERWRITE)
 
 
-## The room on the top for the climb's end: 0 standing, 1 crouched, −1 none (each shape cast
-## recorded; the casts that overlap are failed).
-func room_on_top(player: UltraPlayer) -> int:
-	var end := ParkourClimbingUp.end_on_top(ledge_data, climb_forward)
+## The room on the top for the end of the climb [param climbing] will make (its
+## [member ParkourClimbingUp.climb_forward]; [member climb_forward] without one): 0 standing,
+## 1 crouched, −1 none (each shape cast recorded; the casts that overlap are failed).
+func room_on_top(player: UltraPlayer, climbing: ParkourClimbingUp = null) -> int:
+	var forward := climb_forward if climbing == null else climbing.climb_forward
+	var end := ParkourClimbingUp.end_on_top(ledge_data, forward)
 	var shapes: Array[Shape3D] = [standing_shape, crouched_shape]
 	var ids: Array[String] = ["climb/room", "climb/room_crouched"]
 	for i in 2:
