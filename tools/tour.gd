@@ -15,6 +15,16 @@ extends SceneTree
 ## frame; [code]"press"[/code] is the same with one action), [code]{"look": Vector2(pixels)}[/code]
 ## (mouse motion), [code]{"call": method}[/code] (calls the scene root's method, for a step a
 ## player would do with the mouse) and [code]{"shot": name}[/code].
+## [br]Only the frames a picture needs are drawn: physics and scripts run every frame, but the
+## render loop is off ([member RenderingServer.render_loop_enabled]) except for the
+## [constant DRAWN_BEFORE_SHOT] frames before each shot and the shot's own frame. A software
+## renderer takes ~140 ms a frame; a tour of thousands of frames then takes seconds, not half an
+## hour, and the pictures are the same (nothing in the game reads whether a frame was drawn).
+## [code]--draw-every-frame[/code] draws them all, as a reference to compare the pictures with
+## ([code]--drawn-before-shot=n[/code] sets how many frames before a shot are drawn;
+## [code]--steps=n[/code] runs only the first n steps).
+## [br]Progress goes to the output while it runs: a line per picture and one every
+## [constant PROGRESS_SECONDS] s of wall time.
 ## [br]With [code]--replay=<path>[/code] the tour is also recorded (the scene's own
 ## [UltraReplayRecorder], or one added to its first entity) and saved there: a demo replay.
 
@@ -22,9 +32,23 @@ extends SceneTree
 const PICTURE_WIDTH := 960
 ## JPEG quality of the README pictures.
 const PICTURE_QUALITY := 0.82
+## How many frames before a shot are drawn too (warms anything a renderer carries over).
+const DRAWN_BEFORE_SHOT := 2
+## Wall-time seconds between two progress lines (besides the one per picture).
+const PROGRESS_SECONDS := 5.0
 
 var _options: Dictionary = {}
 var _held: Array[StringName] = []
+## Physics frames run since the tour started.
+var _frame := 0
+## The tour's frame of every shot, in order (see [method shot_frames]).
+var _shot_at: PackedInt32Array = []
+var _draw_all := false
+var _drawn_before_shot := DRAWN_BEFORE_SHOT
+var _started_msec := 0
+var _last_progress_msec := 0
+var _step_label := ""
+var _saved := 0
 
 
 func _init() -> void:
@@ -54,8 +78,31 @@ func _run() -> void:
 	DirAccess.make_dir_recursive_absolute(ProjectSettings.globalize_path(out_dir))
 	var recorder: UltraReplayRecorder = _recorder_for(scene) if _options.has("replay") else null
 	var steps: Array = scene.call("tour_steps")
-	var shots := 0
+	if _options.has("steps"):
+		steps = steps.slice(0, str(_options["steps"]).to_int())
+	_draw_all = _options.has("draw-every-frame")
+	_drawn_before_shot = str(_options.get("drawn-before-shot", DRAWN_BEFORE_SHOT)).to_int()
+	_shot_at = shot_frames(steps)
+	_started_msec = Time.get_ticks_msec()
+	_last_progress_msec = _started_msec
+	print(
+		(
+			"tour: %s: %d steps, %d frames, %d pictures (%s)"
+			% [
+				scene_path,
+				steps.size(),
+				total_frames(steps),
+				_shot_at.size(),
+				"every frame drawn" if _draw_all else "drawing only the frames before a picture"
+			]
+		)
+	)
+	physics_frame.connect(_on_physics_frame)
+	_update_drawing()
+	var index := 0
 	for step: Dictionary in steps:
+		index += 1
+		_step_label = "step %d/%d" % [index, steps.size()]
 		if step.has("wait"):
 			_set_held([])
 			await _frames(step["wait"] as int)
@@ -72,11 +119,20 @@ func _run() -> void:
 			Input.parse_input_event(motion)
 		if step.has("shot"):
 			await _shot(scene_path, out_dir, step)
-			shots += 1
+		_progress(false)
+	physics_frame.disconnect(_on_physics_frame)
+	RenderingServer.render_loop_enabled = true
 	print(
 		(
-			"tour: %s ran %d steps, saved %d screenshots to %s"
-			% [scene_path, steps.size(), shots, out_dir]
+			"tour: %s ran %d steps (%d frames) in %.1f s, saved %d screenshots to %s"
+			% [
+				scene_path,
+				steps.size(),
+				_frame,
+				(Time.get_ticks_msec() - _started_msec) / 1000.0,
+				_saved,
+				out_dir
+			]
 		)
 	)
 	if recorder != null:
@@ -86,6 +142,37 @@ func _run() -> void:
 			quit(1)
 			return
 	quit(0)
+
+
+## How many physics frames [param step] runs ([code]call[/code] waits one frame).
+static func frames_of(step: Dictionary) -> int:
+	var count := 0
+	if step.has("wait"):
+		count += maxi(step["wait"] as int, 0)
+	if step.has("hold") or step.has("press"):
+		count += maxi(step.get("frames", 1) as int, 0)
+	if step.has("call"):
+		count += 1
+	return count
+
+
+## The tour frame (physics frames run before it) at which each shot of [param steps] is taken.
+static func shot_frames(steps: Array) -> PackedInt32Array:
+	var at: PackedInt32Array = []
+	var frame := 0
+	for step: Dictionary in steps:
+		frame += frames_of(step)
+		if step.has("shot"):
+			at.append(frame)
+	return at
+
+
+## How many physics frames the whole tour [param steps] runs.
+static func total_frames(steps: Array) -> int:
+	var total := 0
+	for step: Dictionary in steps:
+		total += frames_of(step)
+	return total
 
 
 ## The scene's recorder, or a new unbounded one on its first entity.
@@ -115,6 +202,39 @@ func _frames(count: int) -> void:
 	await process_frame
 
 
+## Counts the tour's frames and turns drawing on for the frames before the next shot.
+func _on_physics_frame() -> void:
+	_frame += 1
+	_update_drawing()
+	_progress(false)
+
+
+## Draws this frame when it is one a picture needs (or every frame with
+## [code]--draw-every-frame[/code]); a shot itself turns drawing on for its frame.
+func _update_drawing() -> void:
+	var drawn := _draw_all
+	for at in _shot_at:
+		if _frame <= at and _frame >= at - _drawn_before_shot:
+			drawn = true
+			break
+	if RenderingServer.render_loop_enabled != drawn:
+		RenderingServer.render_loop_enabled = drawn
+
+
+## Prints where the tour is, at most every [constant PROGRESS_SECONDS] s unless [param now].
+func _progress(now: bool) -> void:
+	var msec := Time.get_ticks_msec()
+	if not now and msec - _last_progress_msec < PROGRESS_SECONDS * 1000.0:
+		return
+	_last_progress_msec = msec
+	print(
+		(
+			"tour: %s, frame %d, %d pictures saved, %.1f s"
+			% [_step_label, _frame, _saved, (msec - _started_msec) / 1000.0]
+		)
+	)
+
+
 func _set_held(actions: Array) -> void:
 	var wanted: Array[StringName] = []
 	for action: Variant in actions:
@@ -131,13 +251,17 @@ func _set_held(actions: Array) -> void:
 func _shot(scene_path: String, out_dir: String, step: Dictionary) -> void:
 	if DisplayServer.get_name() == "headless":
 		return  # Nothing is drawn headless (and frame_post_draw never comes): no picture.
+	RenderingServer.render_loop_enabled = true
 	await RenderingServer.frame_post_draw
+	_update_drawing()
 	var image := root.get_texture().get_image()
 	if image == null or image.is_empty():
 		printerr("tour: no image to save (is a display or --gfx missing?)")
 		return
 	var file := "%s_%s.png" % [scene_path.get_file().get_basename(), step["shot"]]
 	image.save_png(out_dir.path_join(file))
+	_saved += 1
+	print("tour: %s, frame %d: %s (%d saved)" % [_step_label, _frame, file, _saved])
 	if _options.has("pictures") and step.has("picture"):
 		var picture := image.duplicate() as Image
 		if picture.get_width() > PICTURE_WIDTH:

@@ -7,7 +7,9 @@ extends Node3D
 ## ([ParkourLine]), slide under the bar, slide down the ice and the concrete ramp and crawl
 ## through the vent (the slide-and-crawl section) to the finish. The run time (from leaving the
 ## start or the first input to the finish trigger) shows on the HUD; [code]R[/code]
-## ([constant RESTART_RUN]) puts the player back on the start.
+## ([constant RESTART_RUN]) puts the player back on the start. A fall below the
+## [member kill_plane] puts the player back on the spawn or, once on the line, on its start, and
+## a run in progress starts over (a fall never counts as a finish).
 ## [br][method tour_steps] is the scripted input that `make play` runs on a machine without a
 ## display (and the course test plays for a minute): a drop, a run, a skid, a crouch, a jump, a
 ## turn and a walk into a wall, then the parkour line ([method parkour_run_steps]), with README
@@ -31,6 +33,8 @@ const RESTART_RUN := &"restart_run"
 @export var player: ParkourPlayer
 ## The course geometry.
 @export var course: Node3D
+## The kill plane under the course (its checkpoint is the line's start once the player was there).
+@export var kill_plane: UltraKillPlane
 
 @export_group("Parkour line")
 ## The start marker of the parkour line (its −Z looks along the line).
@@ -63,6 +67,8 @@ func _ready() -> void:
 		start_area.body_exited.connect(_on_start_exited)
 	if finish_area != null:
 		finish_area.body_entered.connect(_on_finish_entered)
+	if kill_plane != null:
+		kill_plane.respawned.connect(_on_respawned)
 	if player == null:
 		return
 	if start_spawn == RUN_START:
@@ -97,6 +103,8 @@ func place_on_run_start() -> void:
 	player.velocity = Vector3.ZERO
 	player.look_angle = Vector2(yaw, 0.0)
 	player.body_y_rotation = yaw
+	if kill_plane != null:
+		kill_plane.set_checkpoint(run_start)
 	run_time = 0.0
 	run_phase = RunPhase.READY
 	_show_time()
@@ -209,6 +217,8 @@ func _show_time() -> void:
 
 
 func _on_start_entered(body: Node3D) -> void:
+	if body == player and kill_plane != null:
+		kill_plane.set_checkpoint(run_start)
 	if body == player and run_phase != RunPhase.READY and run_phase != RunPhase.RUNNING:
 		run_time = 0.0
 		run_phase = RunPhase.READY
@@ -225,3 +235,10 @@ func _on_finish_entered(body: Node3D) -> void:
 		run_phase = RunPhase.FINISHED
 		_show_time()
 		run_finished.emit(run_time)
+
+
+func _on_respawned(body: Node3D, _fell_at: Vector3) -> void:
+	if body == player and run_phase == RunPhase.RUNNING:
+		run_time = 0.0
+		run_phase = RunPhase.READY
+		_show_time()

@@ -1,7 +1,8 @@
 @tool
 extends Control
 ## The replay timeline, drawn from an [UltraTimelineModel]: the state as coloured spans, a row per
-## ability and per held input, markers for switches (white) and errors (red), and the playhead.
+## ability and per held input, markers for switches (white), errors (red) and events such as a
+## respawn (an amber diamond), and the playhead.
 ## Click or drag to pick a frame.
 
 ## Emitted when the user picks a frame (click or drag).
@@ -128,6 +129,19 @@ func _draw() -> void:
 					]
 				),
 				Color(1, 0.3, 0.3)
+			)
+		elif marker.kind == "event":
+			var mid := bottom + 4 + (ROW - 4) * 0.5
+			draw_colored_polygon(
+				PackedVector2Array(
+					[
+						Vector2(x, bottom + 4),
+						Vector2(x + 5, mid),
+						Vector2(x, bottom + ROW),
+						Vector2(x - 5, mid)
+					]
+				),
+				Color(1, 0.7, 0.2)
 			)
 		else:
 			draw_line(Vector2(x, bottom + 4), Vector2(x, bottom + ROW), Color(1, 1, 1, 0.6))

@@ -21,6 +21,10 @@ signal replay_saved(path: String)
 
 ## Physics priority: after every node and after the StateMachine's queued switches.
 const PHYSICS_PRIORITY := (1 << 30) + 10
+## The group every recorder in the tree is in (see [method add_event_for]).
+const GROUP := &"ultra_replay_recorder"
+## The most events kept for one frame (more in one frame are dropped).
+const MAX_EVENTS := 16
 
 # The held actions of the physics frame _held_frame (shared by every recorder; read, never changed).
 static var _held: Array = []
@@ -63,9 +67,11 @@ var _abilities_version := -2
 var _abilities_entity: Node
 var _last_switch: UltraStateSwitch
 var _last_initiator := ""
+var _events := PackedStringArray()
 
 
 func _ready() -> void:
+	add_to_group(GROUP)
 	process_physics_priority = PHYSICS_PRIORITY
 	replay.capacity = capacity
 	replay.frame_rate = Engine.physics_ticks_per_second
@@ -130,8 +136,29 @@ func record_frame() -> UltraReplayFrame:
 	return frame
 
 
+## Records [param text] as an event of the next frame recorded (the timeline marks it), e.g. a
+## respawn by an [UltraKillPlane].
+func add_event(text: String) -> void:
+	if _events.size() < MAX_EVENTS:
+		_events.append(text)
+
+
+## Adds the event [param text] to every recorder in the tree that records [param recorded];
+## returns how many took it.
+static func add_event_for(recorded: Node, text: String) -> int:
+	if recorded == null or not recorded.is_inside_tree():
+		return 0
+	var count := 0
+	for node in recorded.get_tree().get_nodes_in_group(GROUP):
+		var recorder := node as UltraReplayRecorder
+		if recorder != null and recorder.entity == recorded:
+			recorder.add_event(text)
+			count += 1
+	return count
+
+
 ## The compact form of [param frame] the editor's timeline receives: physics frame, position,
-## state, abilities, held actions, errors.
+## state, abilities, held actions, errors, events.
 static func live_message(frame: UltraReplayFrame) -> Array:
 	return [
 		frame.game.get("physics_frame", 0),
@@ -140,12 +167,14 @@ static func live_message(frame: UltraReplayFrame) -> Array:
 		frame.player_value(UltraTimelineModel.ABILITIES_KEY, []),
 		frame.game.get(UltraTimelineModel.ACTIONS_KEY, []),
 		frame.game.get(UltraTimelineModel.ERRORS_KEY, []),
+		frame.game.get(UltraTimelineModel.EVENTS_KEY, []),
 	]
 
 
-## The frame a [method live_message] describes, or [code]null[/code] if it is malformed.
+## The frame a [method live_message] describes, or [code]null[/code] if it is malformed (a
+## message of six values, without the events, is read too).
 static func frame_from_live_message(data: Array) -> UltraReplayFrame:
-	if data.size() != 6 or not data[1] is Array or (data[1] as Array).size() != 3:
+	if data.size() < 6 or data.size() > 7 or not data[1] is Array or (data[1] as Array).size() != 3:
 		return null
 	var position := data[1] as Array
 	var coordinates := PackedFloat32Array()
@@ -165,6 +194,8 @@ static func frame_from_live_message(data: Array) -> UltraReplayFrame:
 		UltraTimelineModel.ACTIONS_KEY: data[4] if data[4] is Array else [],
 		UltraTimelineModel.ERRORS_KEY: data[5] if data[5] is Array else [],
 	}
+	if data.size() == 7 and data[6] is Array and not (data[6] as Array).is_empty():
+		frame.game[UltraTimelineModel.EVENTS_KEY] = data[6]
 	return frame
 
 
@@ -315,13 +346,17 @@ func _game_data() -> Dictionary:
 			if Input.is_action_pressed(action):
 				_held.append(String(action))
 	var held := _held
-	return {
+	var data := {
 		"fps": Engine.get_frames_per_second(),
 		"physics_frame": physics_frame,
 		"ticks_usec": Time.get_ticks_usec(),
 		UltraTimelineModel.ACTIONS_KEY: held,
 		UltraTimelineModel.ERRORS_KEY: Array(_errors.drain()),
 	}
+	if not _events.is_empty():
+		data[UltraTimelineModel.EVENTS_KEY] = Array(_events)
+		_events = PackedStringArray()
+	return data
 
 
 func _on_editor_message(message: String, data: Array) -> bool:

@@ -10,6 +10,7 @@ extends RefCounted
 ## frame.player["abilities"]  the enabled abilities' names
 ## frame.game["actions"]      the input actions held
 ## frame.game["errors"]       the errors logged this frame
+## frame.game["events"]       the game's events this frame (e.g. a respawn; optional)
 ## [/codeblock]
 
 ## Player debug key: the active state's name.
@@ -20,6 +21,8 @@ const ABILITIES_KEY := "abilities"
 const ACTIONS_KEY := "actions"
 ## Game debug key: the messages of the errors logged this frame.
 const ERRORS_KEY := "errors"
+## Game debug key: the game's events this frame (a respawn by an [UltraKillPlane], …).
+const EVENTS_KEY := "events"
 
 
 ## A run of consecutive frames with the same value on one track: [member first] to [member last]
@@ -46,7 +49,7 @@ class Span:
 ## A point of interest on the timeline.
 class Marker:
 	extends RefCounted
-	## What happened: [code]"switch"[/code] or [code]"error"[/code].
+	## What happened: [code]"switch"[/code], [code]"error"[/code] or [code]"event"[/code].
 	var kind := ""
 	## The frame it happened on.
 	var frame := 0
@@ -69,7 +72,7 @@ var state_spans: Array[Span] = []
 var ability_spans: Dictionary[String, Array] = {}
 ## Action name → the spans it was held.
 var action_spans: Dictionary[String, Array] = {}
-## Switches and errors, in frame order.
+## Switches, errors and events, in frame order.
 var markers: Array[Marker] = []
 
 
@@ -97,6 +100,8 @@ static func from_replay(replay: UltraReplay) -> UltraTimelineModel:
 		_extend(model.action_spans, open_actions, _names(frame.game.get(ACTIONS_KEY)), i)
 		for message in _names(frame.game.get(ERRORS_KEY)):
 			model.markers.append(Marker.new("error", i, message))
+		for message in _names(frame.game.get(EVENTS_KEY)):
+			model.markers.append(Marker.new("event", i, message))
 	return model
 
 
