@@ -3,6 +3,7 @@
 #   make test    install what is missing, then format check, lint and every test suite
 #   make bench   benchmarks (BENCH <name> <value> <unit> lines)
 #   make shots   re-take the README and tutorial pictures
+#   make soak    ten minutes of seeded random play on the course: errors, NaN, falls, memory
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
@@ -17,10 +18,10 @@ GD_DIRS := addons/ultraversal scenes states drivers tests tutorials tools
 GD_FILES = $(shell find $(GD_DIRS) -name '*.gd' 2>/dev/null | sort)
 export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
 
-.PHONY: help setup godot test format format-check lint unit play bench shots replay-check editor-shot clean
+.PHONY: help setup godot test format format-check lint unit play bench shots soak replay-check editor-shot clean
 
 help:
-	@sed -n '2,5p' Makefile | sed 's/^# *//'
+	@sed -n '2,6p' Makefile | sed 's/^# *//'
 
 ## Set-up -------------------------------------------------------------------
 $(VENV)/.installed: requirements.txt
@@ -77,6 +78,7 @@ play: setup
 		$(GODOT_SH) --path . ; \
 	else \
 		echo "no display: running the main scene under Xvfb with its scripted tour (screenshots in out/)"; \
+		echo "(physics runs every frame; only the frames of the pictures are drawn)"; \
 		$(GODOT_SH) --gfx --fixed --path . --rendering-driver opengl3 --script res://tools/tour.gd -- --out=out; \
 	fi
 
@@ -87,15 +89,26 @@ bench: setup
 	done; [ $$found = 1 ] || echo "no benchmarks yet"
 
 # Every tutorial's scene (tutorials/NN_topic/*.tscn, top level) and the course run their tours
-# and save the pictures their steps name (SCENES=... to re-take only some).
+# and save the pictures their steps name (SCENES=... to re-take only some). Only the frames of
+# the pictures are drawn; progress lines stream while a tour runs (the full log: out/shots.log).
 SCENES ?= $(TOUR_SCENES)
 TOUR_SCENES = $(shell ls tutorials/*/*.tscn 2>/dev/null | sort) scenes/levels/course.tscn
 shots: setup
-	@mkdir -p out; for scene in $(SCENES); do \
+	@mkdir -p out; : >out/shots.log; for scene in $(SCENES); do \
 		$(GODOT_SH) --gfx --fixed --path . --rendering-driver opengl3 --script res://tools/tour.gd \
-			-- --scene=res://$$scene --out=out --pictures >out/shots.log 2>&1; status=$$?; \
-		grep -E '^tour|ERROR' out/shots.log; [ $$status = 0 ] || exit $$status; \
+			-- --scene=res://$$scene --out=out --pictures 2>&1 | tee -a out/shots.log \
+			| grep --line-buffered -E '^tour|ERROR'; status=$${PIPESTATUS[0]}; \
+		[ $$status = 0 ] || exit $$status; \
 	done
+
+# Seeded random play on the course (SOAK_SEED, SOAK_MINUTES of game time): prints the errors,
+# NaN, falls, node count, memory and states visited; fails when a check does.
+SOAK_SEED ?= 1
+SOAK_MINUTES ?= 10
+soak: setup
+	@$(GODOT_SH) --fixed --headless --path . --script res://tools/soak.gd \
+		-- --seed=$(SOAK_SEED) --minutes=$(SOAK_MINUTES) 2>&1 | grep -Ev '^(Godot Engine|$$)'; \
+		exit $${PIPESTATUS[0]}
 
 # A picture of the editor with the replay dock open: EDITOR_SHOT=<png> REPLAY=<file>
 # [SCENE=res://…] [FRAME=n].

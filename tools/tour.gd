@@ -16,10 +16,10 @@ extends SceneTree
 ## (mouse motion), [code]{"call": method}[/code] (calls the scene root's method, for a step a
 ## player would do with the mouse) and [code]{"shot": name}[/code].
 ## [br]Only the frames a picture needs are drawn: physics and scripts run every frame, but the
-## render loop is off ([member RenderingServer.render_loop_enabled]) except for the
-## [constant DRAWN_BEFORE_SHOT] frames before each shot and the shot's own frame. A software
-## renderer takes ~140 ms a frame; a tour of thousands of frames then takes seconds, not half an
-## hour, and the pictures are the same (nothing in the game reads whether a frame was drawn).
+## render loop is off ([member RenderingServer.render_loop_enabled]) except for each shot's own
+## frame (and [constant DRAWN_BEFORE_SHOT] frames before it). A software renderer takes ~140 ms
+## a frame or more; a tour of thousands of frames then takes a minute, not half an hour, and the
+## pictures are the same: checked byte for byte against a run that drew every frame.
 ## [code]--draw-every-frame[/code] draws them all, as a reference to compare the pictures with
 ## ([code]--drawn-before-shot=n[/code] sets how many frames before a shot are drawn;
 ## [code]--steps=n[/code] runs only the first n steps).
@@ -32,8 +32,9 @@ extends SceneTree
 const PICTURE_WIDTH := 960
 ## JPEG quality of the README pictures.
 const PICTURE_QUALITY := 0.82
-## How many frames before a shot are drawn too (warms anything a renderer carries over).
-const DRAWN_BEFORE_SHOT := 2
+## How many frames before a shot are drawn too: none is needed (a picture drawn after hundreds
+## of undrawn frames is byte for byte the one drawn after every frame), more can be asked for.
+const DRAWN_BEFORE_SHOT := 0
 ## Wall-time seconds between two progress lines (besides the one per picture).
 const PROGRESS_SECONDS := 5.0
 

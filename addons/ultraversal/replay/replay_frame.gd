@@ -29,6 +29,8 @@ const _MODEL_FIXED_BYTES := 4 * 3 + 4 * 7 + 4 * 7 + 4 + 2
 const BONE_COUNT_OFFSET := 4 * 3 + 4 * 7 + 4 * 7 + 4
 ## Largest frame record a file may declare, in bytes.
 const MAX_RECORD_BYTES := 1 + _MODEL_FIXED_BYTES + MAX_BONES * BONE_BYTES + 4 + MAX_DEBUG_BYTES
+## Floats per packed cast (see [method defer_casts]).
+const _CAST_FLOATS := 27
 
 ## Whether the frame carries model data.
 var has_model := false
@@ -46,18 +48,29 @@ var camera_fov := 75.0
 ## with [method defer_casts] become its [code]"casts"[/code] entry when it is first read.
 var player: Dictionary:
 	get:
-		if _deferred_casts != null:
+		if has_deferred_casts():
 			_settle_casts()
 		return _player
 	set(value):
 		_player = value
-		_deferred_casts = null
+		_forget_deferred_casts()
 ## Game debug data (frame rate, physics frame, tick, actions, errors): plain data only.
 var game: Dictionary = {}
 
 var _player: Dictionary = {}
 # The recorded casts (objects with to_plain()) not yet turned into plain data; null: none.
 var _deferred_casts: Variant = null
+# Recorded UltraCastRecords not yet plain data, packed: an object costs ~1.7 KB, a packed cast
+# ~0.2 KB, and the ring buffer holds 30 s of them; how much memory it takes then hardly depends
+# on how many casts its frames made. Per cast: _CAST_FLOATS floats (point, normal, from, to,
+# motion, transform basis and origin), three ints (kind, flags, physics frame), two fractions
+# (safe, unsafe), the id and the shape.
+var _packed_count := -1
+var _cast_floats := PackedFloat32Array()
+var _cast_ints := PackedInt32Array()
+var _cast_fractions := PackedFloat64Array()
+var _cast_ids := PackedStringArray()
+var _cast_shapes: Array[Shape3D] = []
 
 
 ## Hands the frame its casts as the recorded objects (each with a [code]to_plain()[/code] method,
@@ -65,20 +78,27 @@ var _deferred_casts: Variant = null
 ## [code]player["casts"][/code] only when [member player] is first read — by the timeline, the
 ## overlay, the file — so recording a frame does not pay for casts nobody looks at. The records
 ## must not change afterwards (a recorded cast is read, never modified).
+## [br]Records that are all [UltraCastRecord]s are packed into a few packed arrays at once (what
+## [method UltraCastRecord.to_plain] reads of them; the records themselves are not kept).
 func defer_casts(records: Array) -> void:
-	_deferred_casts = records
+	_forget_deferred_casts()
+	for record: Variant in records:
+		if not record is UltraCastRecord:
+			_deferred_casts = records
+			return
+	_pack_casts(records)
 
 
 ## Whether casts handed over with [method defer_casts] still wait to become plain data.
 func has_deferred_casts() -> bool:
-	return _deferred_casts != null
+	return _deferred_casts != null or _packed_count >= 0
 
 
 ## One entry of [member player] read without turning deferred casts into plain data (unless
 ## [param key] is [code]"casts"[/code]): for readers that never look at the casts, like the
 ## editor's live timeline.
 func player_value(key: String, default: Variant = null) -> Variant:
-	if key == "casts" and _deferred_casts != null:
+	if key == "casts" and has_deferred_casts():
 		_settle_casts()
 	return _player.get(key, default)
 
@@ -96,12 +116,98 @@ static func plain_cast(cast: Variant) -> Variant:
 
 
 func _settle_casts() -> void:
-	var records: Array = _deferred_casts
-	_deferred_casts = null
+	var records: Array = _unpack_casts() if _packed_count >= 0 else _deferred_casts
+	_forget_deferred_casts()
 	var casts: Array = []
 	for record: Variant in records:
 		casts.append(plain_cast(record))
 	_player["casts"] = casts
+
+
+func _forget_deferred_casts() -> void:
+	_deferred_casts = null
+	if _packed_count >= 0:
+		_packed_count = -1
+		_cast_floats = PackedFloat32Array()
+		_cast_ints = PackedInt32Array()
+		_cast_fractions = PackedFloat64Array()
+		_cast_ids = PackedStringArray()
+		_cast_shapes = []
+
+
+func _pack_casts(records: Array) -> void:
+	var count := records.size()
+	_packed_count = count
+	_cast_floats.resize(count * _CAST_FLOATS)
+	_cast_ints.resize(count * 3)
+	_cast_fractions.resize(count * 2)
+	_cast_ids.resize(count)
+	_cast_shapes.resize(count)
+	var f := 0
+	for i in count:
+		var record := records[i] as UltraCastRecord
+		var b := record.transform.basis
+		for v: Vector3 in [
+			record.point,
+			record.normal,
+			record.from,
+			record.to,
+			record.motion,
+			b.x,
+			b.y,
+			b.z,
+			record.transform.origin
+		]:
+			_cast_floats[f] = v.x
+			_cast_floats[f + 1] = v.y
+			_cast_floats[f + 2] = v.z
+			f += 3
+		_cast_ints[i * 3] = record.kind
+		_cast_ints[i * 3 + 1] = (
+			(1 if record.hit else 0)
+			| (2 if record.hit_intended else 0)
+			| (4 if record.inside else 0)
+		)
+		_cast_ints[i * 3 + 2] = record.physics_frame
+		_cast_fractions[i * 2] = record.safe_fraction
+		_cast_fractions[i * 2 + 1] = record.unsafe_fraction
+		_cast_ids[i] = record.id
+		_cast_shapes[i] = record.shape
+
+
+## The packed casts as records again (what their to_plain() reads is exactly what was packed).
+func _unpack_casts() -> Array:
+	var records: Array = []
+	for i in _packed_count:
+		var v: Array[Vector3] = []
+		var f := i * _CAST_FLOATS
+		for k in _CAST_FLOATS / 3:
+			v.append(
+				Vector3(
+					_cast_floats[f + 3 * k],
+					_cast_floats[f + 3 * k + 1],
+					_cast_floats[f + 3 * k + 2]
+				)
+			)
+		var record := UltraCastRecord.new()
+		record.point = v[0]
+		record.normal = v[1]
+		record.from = v[2]
+		record.to = v[3]
+		record.motion = v[4]
+		record.transform = Transform3D(Basis(v[5], v[6], v[7]), v[8])
+		record.kind = _cast_ints[i * 3] as UltraCastRecord.Kind
+		var flags := _cast_ints[i * 3 + 1]
+		record.hit = flags & 1 != 0
+		record.hit_intended = flags & 2 != 0
+		record.inside = flags & 4 != 0
+		record.physics_frame = _cast_ints[i * 3 + 2]
+		record.safe_fraction = _cast_fractions[i * 2]
+		record.unsafe_fraction = _cast_fractions[i * 2 + 1]
+		record.id = _cast_ids[i]
+		record.shape = _cast_shapes[i]
+		records.append(record)
+	return records
 
 
 ## The frame as bytes (the file format's frame record).
