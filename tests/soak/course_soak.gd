@@ -45,9 +45,14 @@ const EXTRAS := {
 	&"look_down": 0.03,
 }
 ## The chance a stretch starts with R (back on the parkour line's start).
-const RESTART_CHANCE := 0.015
-## How many frames one stretch of held input lasts, at most.
-const MAX_STRETCH := 90
+const RESTART_CHANCE := 0.03
+## The chance an extra action held in one stretch is held in the next one too (a crouch held
+## over a double tap forward rolls).
+const KEEP_CHANCE := 0.6
+## The chance a stretch is short (a tap), and the lengths of short and long stretches, frames.
+const SHORT_CHANCE := 0.35
+const SHORT_STRETCH := Vector2i(3, 14)
+const LONG_STRETCH := Vector2i(15, 90)
 ## How many error messages are kept.
 const MAX_MESSAGES := 10
 ## How many frames below the kill plane count as "a moment".
@@ -295,12 +300,14 @@ func _next_input() -> void:
 	_stretch_left -= 1
 	if _stretch_left > 0:
 		return
-	_stretch_left = _rng.randi_range(6, MAX_STRETCH)
+	var lengths := SHORT_STRETCH if _rng.randf() < SHORT_CHANCE else LONG_STRETCH
+	_stretch_left = _rng.randi_range(lengths.x, lengths.y)
 	var wanted: Array[StringName] = []
 	for action: StringName in MOVES[_rng.randi_range(0, MOVES.size() - 1)]:
 		wanted.append(action)
 	for action: StringName in EXTRAS:
-		if _rng.randf() < (EXTRAS[action] as float):
+		var keep := _held.has(action) and _rng.randf() < KEEP_CHANCE
+		if keep or _rng.randf() < (EXTRAS[action] as float):
 			wanted.append(action)
 	if _rng.randf() < RESTART_CHANCE:
 		wanted.append(&"restart_run")
