@@ -46,6 +46,8 @@ const EXTRAS := {
 }
 ## The chance a stretch starts with R (back on the parkour line's start).
 const RESTART_CHANCE := 0.03
+## How many stretches after R go along the line (forward, with jumps, rolls and runs).
+const AFTER_RESTART := 6
 ## The chance an extra action held in one stretch is held in the next one too (a crouch held
 ## over a double tap forward rolls).
 const KEEP_CHANCE := 0.6
@@ -101,6 +103,7 @@ var _rng := RandomNumberGenerator.new()
 var _held: Array[StringName] = []
 var _stretch_left := 0
 var _below := 0
+var _after_restart := 0
 var _skeleton: Skeleton3D
 var _logger: ErrorCounter
 var _server: UltraComponent.StateMachineScript
@@ -309,8 +312,16 @@ func _next_input() -> void:
 		var keep := _held.has(action) and _rng.randf() < KEEP_CHANCE
 		if keep or _rng.randf() < (EXTRAS[action] as float):
 			wanted.append(action)
+	if _after_restart > 0:
+		# Back on the line's start: along the line (off the tower, at the box) for a while.
+		_after_restart -= 1
+		wanted = [&"move_forward"]
+		for action: StringName in [&"jump", &"roll", &"run"]:
+			if _rng.randf() < 0.4:
+				wanted.append(action)
 	if _rng.randf() < RESTART_CHANCE:
 		wanted.append(&"restart_run")
+		_after_restart = AFTER_RESTART
 	for action in _held:
 		if not wanted.has(action):
 			Input.action_release(action)

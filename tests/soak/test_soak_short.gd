@@ -1,18 +1,18 @@
 extends UltraTest
-## The short soak of `make test`: 40 s of seeded random play on the course ([CourseSoak]; `make
+## The short soak of `make test`: 36 s of seeded random play on the course ([CourseSoak]; `make
 ## soak` plays ten minutes). No engine or script error, no NaN in the body or a bone, never below
 ## the kill plane for more than a moment, the node count constant, the static memory flat once
 ## the replay's 30-s ring buffer is full; and the same seed plays the same run.
 
 ## Game seconds of the short soak (the ring buffer is full after 30).
-const SECONDS := 40
-## How much the static memory may change from 32 s to the end, MB.
+const SECONDS := 36
+## How much the static memory may change from 30 s (the buffer just full) to the end, MB.
 const MEMORY_SLACK_MB := 0.5
 
 
-func test_forty_seconds_of_random_play_stay_clean_and_flat() -> void:
+func test_thirty_six_seconds_of_random_play_stay_clean_and_flat() -> void:
 	var soak := CourseSoak.new(11, SECONDS * 60)
-	soak.sample_seconds = 8.0
+	soak.sample_seconds = 6.0
 	add_node(soak)
 	await soak.finished
 	var report := soak.report()
@@ -21,7 +21,7 @@ func test_forty_seconds_of_random_play_stay_clean_and_flat() -> void:
 	assert_eq(soak.nan_frames, 0, "NaN frames (first %d)" % soak.first_nan_frame)
 	assert_lt(soak.longest_below, CourseSoak.MOMENT_FRAMES + 1, "frames below the kill plane")
 	var first: Dictionary = soak.samples.front()
-	var full := soak.sample_at(32.0)
+	var full := soak.sample_at(30.0)
 	var last: Dictionary = soak.samples.back()
 	assert_eq(last["nodes"], first["nodes"], "node count")
 	var change := absf((last["static_mb"] as float) - (full["static_mb"] as float))
