@@ -95,12 +95,12 @@ static func refusing_cast(frame: UltraReplayFrame) -> Dictionary:
 	var any_failure := {}
 	if frame == null:
 		return any_failure
-	for cast: Variant in frame.player.get("casts", []) as Array:
-		var data := cast as Dictionary
-		if data == null or not str(data.get("id", "")).begins_with("vault/"):
+	for cast: Variant in UltraReplayData.array(frame.player.get("casts")):
+		var data := UltraReplayData.dictionary(cast)
+		if not UltraReplayData.text(data.get("id")).begins_with("vault/"):
 			continue
-		if data.get("success") == false:
-			if data.get("hit") == true:
+		if not UltraReplayData.flag_or(data.get("success"), true):
+			if UltraReplayData.flag(data.get("hit")):
 				return data
 			if any_failure.is_empty():
 				any_failure = data
@@ -112,7 +112,7 @@ static func find_refusal(replay: UltraReplay) -> int:
 	var fallback := -1
 	for i in replay.frame_count():
 		var cast := refusing_cast(replay.get_frame(i))
-		if cast.get("hit") == true:
+		if UltraReplayData.flag(cast.get("hit")):
 			return i
 		if fallback < 0 and not cast.is_empty():
 			fallback = i

@@ -57,7 +57,7 @@ func set_hovered_cast(cast: Dictionary) -> void:
 		_side.text = side_text(frame, hovered_text)
 
 
-## The main panel's text.
+## The main panel's text. Values of unexpected types (an odd file) are shown as their text.
 static func main_text(shown: UltraReplayFrame, replay_line: String) -> String:
 	if shown == null:
 		return "[i]no frame[/i]"
@@ -72,7 +72,7 @@ static func main_text(shown: UltraReplayFrame, replay_line: String) -> String:
 	lines.append(
 		(
 			"  state [color=#8eef97]%s[/color]  (by %s)"
-			% [player.get("state", "-"), player.get("switch_initiator", "-")]
+			% [_text(player.get("state"), "-"), _text(player.get("switch_initiator"), "-")]
 		)
 	)
 	lines.append("  abilities %s" % ", ".join(_strings(player.get("abilities"))))
@@ -89,13 +89,11 @@ static func main_text(shown: UltraReplayFrame, replay_line: String) -> String:
 		lines.append(
 			(
 				"  look %s   yaw %s"
-				% [str(player.get("look_angle")), _num(player.get("body_y_rotation"))]
+				% [_text(player.get("look_angle"), "-"), _num(player.get("body_y_rotation"))]
 			)
 		)
-	var text: Variant = player.get("state_text")
-	if text is Array:
-		for row: Variant in text as Array:
-			lines.append("  " + (" ".join(_strings(row)) if row is Array else str(row)))
+	for row: Variant in UltraReplayData.array(player.get("state_text")):
+		lines.append("  " + (" ".join(_strings(row)) if row is Array else _text(row, "")))
 	lines.append("[b]Replay[/b]")
 	lines.append("  " + (replay_line if not replay_line.is_empty() else "-"))
 	var errors := _strings(game.get(UltraTimelineModel.ERRORS_KEY))
@@ -110,7 +108,7 @@ static func side_text(shown: UltraReplayFrame, hovered: String) -> String:
 	var held := _strings(null if shown == null else shown.game.get(UltraTimelineModel.ACTIONS_KEY))
 	lines.append("  " + (", ".join(held) if not held.is_empty() else "none"))
 	if shown != null and shown.player.get("movement") is Array:
-		lines.append("  movement %s" % str(shown.player.get("movement")))
+		lines.append("  movement %s" % _text(shown.player.get("movement"), "-"))
 	lines.append("[b]Extra Data[/b]")
 	lines.append(hovered if not hovered.is_empty() else "  hover a ray (playback)")
 	return "\n".join(lines)
@@ -120,13 +118,13 @@ static func side_text(shown: UltraReplayFrame, hovered: String) -> String:
 static func describe_cast(cast: Dictionary) -> String:
 	if cast.is_empty():
 		return ""
-	var verdict := "success" if cast.get("success", false) == true else "failure"
-	var outcome := "hit" if cast.get("hit", false) == true else "miss"
-	var intended := "a hit" if cast.get("hit_intended", true) == true else "a miss"
+	var verdict := "success" if UltraReplayData.flag(cast.get("success")) else "failure"
+	var outcome := "hit" if UltraReplayData.flag(cast.get("hit")) else "miss"
+	var intended := "a hit" if UltraReplayData.flag_or(cast.get("hit_intended"), true) else "a miss"
 	return (
 		"  [b]%s[/b]: %s (%s, wanted %s)\n  from %s\n  to %s\n  point %s normal %s"
 		% [
-			cast.get("id", "?"),
+			_text(cast.get("id"), "?"),
 			verdict,
 			outcome,
 			intended,
@@ -169,18 +167,23 @@ func _panel(at: Vector2, min_size: Vector2, right: bool = false) -> RichTextLabe
 	return label
 
 
+# The names a value lists, as text safe for BBCode.
 static func _strings(value: Variant) -> PackedStringArray:
 	var result := PackedStringArray()
-	if value is Array:
-		for item: Variant in value as Array:
-			result.append(str(item))
+	for name_text in UltraReplayData.names(value):
+		result.append(UltraReplayData.escaped(name_text))
 	return result
+
+
+# Any value as text safe for BBCode ([param default] for null).
+static func _text(value: Variant, default: String) -> String:
+	return UltraReplayData.escaped(UltraReplayData.text(value, default))
 
 
 static func _num(value: Variant) -> String:
 	if value is float:
 		return "%.2f" % (value as float)
-	return str(value) if value != null else "-"
+	return _text(value, "-")
 
 
 static func _vec(v: Vector3) -> String:

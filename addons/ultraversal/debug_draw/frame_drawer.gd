@@ -31,7 +31,8 @@ const COLLIDER_COLOR := Color(0.4, 0.9, 1, 0.8)
 const EXTRA_COLOR := Color(0.9, 0.5, 1)
 
 
-## Draws [param frame]'s debug data for [param duration] seconds (0: one frame).
+## Draws [param frame]'s debug data for [param duration] seconds (0: one frame). Entries of other
+## types than recorded (an odd file) are skipped.
 static func draw(frame: UltraReplayFrame, duration: float = 0.0) -> void:
 	if frame == null or not UltraDebugDraw.enabled:
 		return
@@ -42,66 +43,45 @@ static func draw(frame: UltraReplayFrame, duration: float = 0.0) -> void:
 	var flat := Vector3(velocity.x, 0, velocity.z)
 	if flat.length() > 0.01:
 		UltraDebugDraw.arrow(position, position + flat.limit_length(2.0), DIRECTION_COLOR, duration)
-	var movement: Variant = player.get("movement")
-	if movement is Array and (movement as Array).size() == 2:
-		var input := Vector2((movement as Array)[0] as float, (movement as Array)[1] as float)
-		# Input is relative to where the player looks (movement_to_velocity), not the body.
-		var look: Variant = player.get("look_angle")
-		var yaw := (
-			(look as Array)[0] as float if look is Array and (look as Array).size() == 2 else 0.0
+	var input := UltraReplayData.vector2(player.get("movement"), Vector2.ZERO)
+	# Input is relative to where the player looks (movement_to_velocity), not the body.
+	var yaw := UltraReplayData.vector2(player.get("look_angle"), Vector2.ZERO).x
+	var world := Vector3(input.x, 0, -input.y).rotated(Vector3.UP, yaw)
+	if world.length() > 0.01:
+		UltraDebugDraw.arrow(
+			position + Vector3(0, 0.05, 0),
+			position + Vector3(0, 0.05, 0) + world,
+			INPUT_COLOR,
+			duration
 		)
-		var world := Vector3(input.x, 0, -input.y).rotated(Vector3.UP, yaw)
-		if world.length() > 0.01:
-			UltraDebugDraw.arrow(
-				position + Vector3(0, 0.05, 0),
-				position + Vector3(0, 0.05, 0) + world,
-				INPUT_COLOR,
-				duration
-			)
-	var targets: Variant = player.get("limb_targets")
-	if targets is Dictionary:
-		for limb: Variant in targets as Dictionary:
-			UltraDebugDraw.sphere(
-				vector((targets as Dictionary)[limb], Vector3.ZERO), 0.04, TARGET_COLOR, duration
-			)
-	for cast: Variant in player.get("casts", []) as Array:
+	var targets := UltraReplayData.dictionary(player.get("limb_targets"))
+	for limb: Variant in targets:
+		var target := vector(targets[limb], Vector3.INF)
+		if target.is_finite():
+			UltraDebugDraw.sphere(target, 0.04, TARGET_COLOR, duration)
+	for cast: Variant in UltraReplayData.array(player.get("casts")):
 		if cast is Dictionary:
 			draw_cast(cast as Dictionary, duration)
-	for collider: Variant in player.get("colliders", []) as Array:
-		if collider is Dictionary:
-			var data := collider as Dictionary
-			var shape := shape_from(
-				data.get("shape") as Dictionary if data.get("shape") is Dictionary else {}
-			)
-			if shape != null:
-				UltraDebugDraw.shape(
-					transform(data.get("transform")), shape, COLLIDER_COLOR, duration, false
-				)
-	for extra: Variant in player.get("extra_shapes", []) as Array:
-		if extra is Dictionary:
-			var item := extra as Dictionary
-			var shape := shape_from(
-				item.get("shape") as Dictionary if item.get("shape") is Dictionary else {}
-			)
-			if shape != null:
-				UltraDebugDraw.shape(transform(item.get("transform")), shape, EXTRA_COLOR, duration)
+	for collider: Variant in UltraReplayData.array(player.get("colliders")):
+		_draw_shape(UltraReplayData.dictionary(collider), COLLIDER_COLOR, duration, false)
+	for extra: Variant in UltraReplayData.array(player.get("extra_shapes")):
+		_draw_shape(UltraReplayData.dictionary(extra), EXTRA_COLOR, duration, true)
 
 
 ## Draws one recorded cast (a dictionary of [method UltraCastRecord.to_dictionary], as plain data).
 static func draw_cast(cast: Dictionary, duration: float = 0.0) -> void:
-	var color := SUCCESS_COLOR if cast.get("success", false) == true else FAILURE_COLOR
+	var color := SUCCESS_COLOR if UltraReplayData.flag(cast.get("success")) else FAILURE_COLOR
 	if cast.has("from"):
 		var from := vector(cast.get("from"), Vector3.ZERO)
 		var to := vector(cast.get("to"), from)
-		var end := vector(cast.get("point"), to) if cast.get("hit", false) == true else to
+		var hit := UltraReplayData.flag(cast.get("hit"))
+		var end := vector(cast.get("point"), to) if hit else to
 		UltraDebugDraw.line(from, end, color, duration)
 		UltraDebugDraw.sphere(from, 0.015, ORIGIN_COLOR, duration)
-		if cast.get("hit", false) == true:
+		if hit:
 			UltraDebugDraw.sphere(end, 0.02, color, duration)
 		return
-	var shape := shape_from(
-		cast.get("shape") as Dictionary if cast.get("shape") is Dictionary else {}
-	)
+	var shape := shape_from(UltraReplayData.dictionary(cast.get("shape")))
 	if shape == null:
 		return
 	var at := transform(cast.get("transform"))
@@ -122,7 +102,7 @@ static func cast_near(
 	var best_distance := max_pixels
 	if frame == null or camera == null:
 		return best
-	for cast: Variant in frame.player.get("casts", []) as Array:
+	for cast: Variant in UltraReplayData.array(frame.player.get("casts")):
 		if not cast is Dictionary or not (cast as Dictionary).has("from"):
 			continue
 		var data := cast as Dictionary
@@ -140,61 +120,46 @@ static func cast_near(
 	return best
 
 
-## A Vector3 from plain data ([x, y, z]), or [param fallback].
+## A Vector3 from plain data ([x, y, z] of finite numbers, [method UltraReplayData.vector3]), or
+## [param fallback].
 static func vector(value: Variant, fallback: Vector3) -> Vector3:
-	if value is Vector3:
-		return value as Vector3
-	if value is Array and (value as Array).size() == 3:
-		var a := value as Array
-		if (
-			(a[0] is float or a[0] is int)
-			and (a[1] is float or a[1] is int)
-			and (a[2] is float or a[2] is int)
-		):
-			return Vector3(a[0] as float, a[1] as float, a[2] as float)
-	return fallback
+	return UltraReplayData.vector3(value, fallback)
 
 
 ## A Transform3D from plain data (12 numbers: basis x, y, z, origin), or identity.
 static func transform(value: Variant) -> Transform3D:
-	if value is Transform3D:
-		return value as Transform3D
-	if value is Array and (value as Array).size() == 12:
-		var n: Array[float] = []
-		for item: Variant in value as Array:
-			if not (item is float or item is int):
-				return Transform3D.IDENTITY
-			n.append(item as float)
-		return Transform3D(
-			Vector3(n[0], n[1], n[2]),
-			Vector3(n[3], n[4], n[5]),
-			Vector3(n[6], n[7], n[8]),
-			Vector3(n[9], n[10], n[11])
-		)
-	return Transform3D.IDENTITY
+	return UltraReplayData.transform(value)
 
 
 ## A shape from its description ([method UltraCastRecord.describe_shape]), or [code]null[/code].
+## Sizes are kept positive (at least a millimetre).
 static func shape_from(description: Dictionary) -> Shape3D:
-	var radius := description.get("radius", 0.0) as float
-	var height := description.get("height", 0.0) as float
-	match str(description.get("type", "")):
+	var radius := maxf(UltraReplayData.number(description.get("radius")), 0.001)
+	var height := UltraReplayData.number(description.get("height"))
+	match UltraReplayData.text(description.get("type")):
 		"SphereShape3D":
 			var sphere := SphereShape3D.new()
-			sphere.radius = maxf(radius, 0.001)
+			sphere.radius = radius
 			return sphere
 		"BoxShape3D":
 			var box := BoxShape3D.new()
-			box.size = vector(description.get("size"), Vector3.ONE * 0.1)
+			var size := vector(description.get("size"), Vector3.ONE * 0.1).abs()
+			box.size = size.max(Vector3.ONE * 0.001)
 			return box
 		"CapsuleShape3D":
 			var capsule := CapsuleShape3D.new()
-			capsule.radius = maxf(radius, 0.001)
-			capsule.height = maxf(height, capsule.radius * 2.0)
+			capsule.radius = radius
+			capsule.height = maxf(height, radius * 2.0)
 			return capsule
 		"CylinderShape3D":
 			var cylinder := CylinderShape3D.new()
-			cylinder.radius = maxf(radius, 0.001)
+			cylinder.radius = radius
 			cylinder.height = maxf(height, 0.001)
 			return cylinder
 	return null
+
+
+static func _draw_shape(item: Dictionary, color: Color, duration: float, on_top: bool) -> void:
+	var shape := shape_from(UltraReplayData.dictionary(item.get("shape")))
+	if shape != null:
+		UltraDebugDraw.shape(transform(item.get("transform")), shape, color, duration, on_top)

@@ -32,7 +32,7 @@ func show_frame(frame: UltraReplayFrame) -> void:
 	if frame == null:
 		return
 	_ensure_model()
-	if _model != null and _skeleton != null:
+	if _model != null and _skeleton != null and frame.model_transform.is_finite():
 		var skeleton_in_model := (
 			_model.global_transform.affine_inverse() * _skeleton.global_transform
 		)
@@ -69,22 +69,23 @@ func _ensure_model() -> void:
 func _draw_casts(frame: UltraReplayFrame) -> void:
 	_mesh.clear_surfaces()
 	_segments = 0
-	var casts: Variant = frame.player.get("casts", [])
-	if not casts is Array or (casts as Array).is_empty():
+	var casts: Array = []
+	for cast: Variant in UltraReplayData.array(frame.player.get("casts")):
+		if cast is Dictionary:
+			casts.append(cast)
+	if casts.is_empty():
 		return
 	_mesh.surface_begin(Mesh.PRIMITIVE_LINES)
-	for cast: Variant in casts as Array:
-		if not cast is Dictionary:
-			continue
-		var data := cast as Dictionary
-		var ok: bool = data.get("success", false) == true
+	for cast: Dictionary in casts:
+		var data := cast
+		var ok := UltraReplayData.flag(data.get("success"))
 		_mesh.surface_set_color(
 			UltraFrameDrawer.SUCCESS_COLOR if ok else UltraFrameDrawer.FAILURE_COLOR
 		)
 		if data.has("from"):
 			var from := UltraFrameDrawer.vector(data.get("from"), Vector3.ZERO)
 			var to := UltraFrameDrawer.vector(data.get("to"), from)
-			if data.get("hit", false) == true:
+			if UltraReplayData.flag(data.get("hit")):
 				to = UltraFrameDrawer.vector(data.get("point"), to)
 			_mesh.surface_add_vertex(from)
 			_mesh.surface_add_vertex(to)

@@ -120,7 +120,7 @@ func select_frame(index: int) -> void:
 		frame_selected.emit(frame)
 
 
-## The details panel's text for [param frame].
+## The details panel's text for [param frame]: every debug entry, values of any type as text.
 static func describe(frame: UltraReplayFrame) -> String:
 	if frame == null:
 		return "[i]no frame[/i]"
@@ -129,10 +129,20 @@ static func describe(frame: UltraReplayFrame) -> String:
 	for part: String in ["player", "game"]:
 		var data: Dictionary = frame.player if part == "player" else frame.game
 		lines.append("[b]%s[/b]" % part)
-		var keys := data.keys()
+		var keys: Array[String] = []
+		for key: Variant in data:
+			keys.append(UltraReplayData.text(key))
 		keys.sort()
-		for key: Variant in keys:
-			lines.append("  %s: %s" % [key, _summary(data[key])])
+		for key in keys:
+			lines.append(
+				(
+					"  %s: %s"
+					% [
+						UltraReplayData.escaped(key),
+						UltraReplayData.escaped(_summary(data.get(key)))
+					]
+				)
+			)
 	return "\n".join(lines)
 
 
@@ -146,13 +156,16 @@ static func _summary(value: Variant) -> String:
 				% ", ".join(items.map(func(x: Variant) -> String: return "%.2f" % (x as float)))
 			)
 		if items.all(func(x: Variant) -> bool: return x is String):
-			return ", ".join(items)
+			return ", ".join(UltraReplayData.names(items))
 		return "%d items" % items.size()
 	if value is Dictionary:
-		return "{%s}" % ", ".join((value as Dictionary).keys())
+		var keys: Array[String] = []
+		for key: Variant in value as Dictionary:
+			keys.append(UltraReplayData.text(key))
+		return "{%s}" % UltraReplayData.text(", ".join(keys))
 	if value is float:
 		return "%.3f" % (value as float)
-	return str(value)
+	return UltraReplayData.text(value, "null")
 
 
 func _process(_delta: float) -> void:

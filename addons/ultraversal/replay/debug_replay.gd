@@ -184,7 +184,8 @@ static func _recorded_errors(replay: UltraReplay) -> String:
 		var errors: Variant = (
 			null if frame == null else frame.game.get(UltraTimelineModel.ERRORS_KEY)
 		)
-		if errors is Array and not (errors as Array).is_empty():
-			count += (errors as Array).size()
+		var listed := UltraReplayData.array(errors).size()
+		if listed > 0:
+			count += listed
 			frames += 1
 	return "debug replay: %d errors in %d frames" % [count, frames]

@@ -46,7 +46,7 @@ func _ready() -> void:
 
 ## Uses the recorded view of [param frame] (shown in POV mode).
 func follow_frame(frame: UltraReplayFrame) -> void:
-	if frame != null and frame.camera_transform.is_finite():
+	if frame != null and frame.camera_transform.is_finite() and is_finite(frame.camera_fov):
 		_pov_transform = frame.camera_transform
 		_pov_fov = clampf(frame.camera_fov, 1.0, 179.0)
 

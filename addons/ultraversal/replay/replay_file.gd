@@ -20,7 +20,9 @@ extends RefCounted
 ## Reading never decodes objects and never trusts a length: every declared size is checked
 ## against what the file holds, so a truncated, corrupt, foreign or future file is refused with a
 ## message and nothing else changes. Loading checks every frame's structure and keeps the frames
-## encoded; a frame's values are decoded (and checked) when it is read.
+## encoded; a frame's values are decoded (and checked) when it is read. Text must be UTF-8 and
+## nesting is cut at [constant UltraReplayData.MAX_DEPTH]; what a structurally sound file holds
+## in its debug data may still be of any type, so its readers use [UltraReplayData]'s getters.
 
 ## The first bytes of a replay (after decompression).
 const MAGIC := "ULTRAVRP"
@@ -184,8 +186,11 @@ static func _read(file: FileAccess, replay: UltraReplay) -> String:
 	var header_size := _read_length(file, MAX_HEADER_BYTES)
 	if header_size < 0:
 		return "truncated or corrupt header length"
+	var header_text: Variant = UltraReplayData.utf8_text(file.get_buffer(header_size))
+	if header_text == null:
+		return "corrupt header (not UTF-8 text)"
 	var parser := JSON.new()
-	if parser.parse(file.get_buffer(header_size).get_string_from_utf8()) != OK:
+	if parser.parse(header_text as String) != OK:
 		return "corrupt header (not JSON)"
 	var header_error := _apply_header(parser.data, replay)
 	if not header_error.is_empty():
@@ -244,5 +249,5 @@ static func _apply_header(data: Variant, replay: UltraReplay) -> String:
 			return "corrupt header (a bone name is not text)"
 		replay.bone_names.append(bone_name as String)
 	var metadata: Variant = header.get("metadata", {})
-	replay.metadata = metadata as Dictionary if metadata is Dictionary else {}
+	replay.metadata = UltraReplayData.dictionary(UltraReplayData.bounded(metadata))
 	return ""

@@ -185,10 +185,14 @@ static func decode(bytes: PackedByteArray, error: Array[String] = []) -> UltraRe
 		var length := bytes.decode_u32(at)
 		if length > MAX_DEBUG_BYTES or bytes.size() < at + 4 + length:
 			return _fail(error, "frame debug data length %d is out of range" % length)
+		var json: Variant = UltraReplayData.utf8_text(bytes.slice(at + 4, at + 4 + length))
+		if json == null:
+			return _fail(error, "frame debug data is not UTF-8 text")
 		var parser := JSON.new()
-		if parser.parse(bytes.slice(at + 4, at + 4 + length).get_string_from_utf8()) != OK:
+		if parser.parse(json as String) != OK:
 			return _fail(error, "frame debug data is not valid JSON")
-		var parsed: Variant = parser.data
+		# Nesting is cut where the engine's own printing and comparing of values would fail.
+		var parsed: Variant = UltraReplayData.bounded(parser.data)
 		if not parsed is Dictionary:
 			return _fail(error, "frame debug data is not a dictionary")
 		var debug := parsed as Dictionary

@@ -36,12 +36,18 @@ func silence_modifiers() -> void:
 
 
 ## Poses the model as [param shown]: body position and every bone's local pose. Frames without
-## model data, or with a bone count that does not match the skeleton, move nothing.
+## model data, with a bone count that does not match the skeleton, or with a number that is not
+## finite (a bone never gets a NaN), move nothing.
 func show_frame(shown: UltraReplayFrame) -> bool:
 	if shown == null or not shown.has_model or skeleton == null:
 		return false
 	if shown.bone_poses.size() != skeleton.get_bone_count():
 		return false
+	if not shown.model_transform.is_finite():
+		return false
+	for pose in shown.bone_poses:
+		if not pose.is_finite():
+			return false
 	frame = shown
 	# Place this node so that the skeleton stands (and faces) where the recorded one did.
 	var skeleton_in_player := global_transform.affine_inverse() * skeleton.global_transform

@@ -143,27 +143,27 @@ static func live_message(frame: UltraReplayFrame) -> Array:
 	]
 
 
-## The frame a [method live_message] describes, or [code]null[/code] if it is malformed.
+## The frame a [method live_message] describes, or [code]null[/code] if it is malformed (its
+## position not three finite numbers). Names of other types are read as text
+## ([UltraReplayData]).
 static func frame_from_live_message(data: Array) -> UltraReplayFrame:
-	if data.size() != 6 or not data[1] is Array or (data[1] as Array).size() != 3:
+	if data.size() != 6:
 		return null
-	var position := data[1] as Array
-	var coordinates := PackedFloat32Array()
-	for value: Variant in position:
-		if not (value is float or value is int):
-			return null
-		coordinates.append(value as float)
+	var position := UltraReplayData.vector3(data[1], Vector3.INF)
+	if not position.is_finite():
+		return null
 	var frame := UltraReplayFrame.new()
-	frame.position = Vector3(coordinates[0], coordinates[1], coordinates[2])
+	frame.position = position
 	frame.player = {
-		"position": position,
-		UltraTimelineModel.STATE_KEY: str(data[2]),
-		UltraTimelineModel.ABILITIES_KEY: data[3] if data[3] is Array else [],
+		"position": data[1],
+		UltraTimelineModel.STATE_KEY: UltraReplayData.text(data[2]),
+		UltraTimelineModel.ABILITIES_KEY: Array(UltraReplayData.names(data[3])),
 	}
 	frame.game = {
-		"physics_frame": data[0],
-		UltraTimelineModel.ACTIONS_KEY: data[4] if data[4] is Array else [],
-		UltraTimelineModel.ERRORS_KEY: data[5] if data[5] is Array else [],
+		"physics_frame": UltraReplayData.number(data[0]) as int,
+		UltraTimelineModel.ACTIONS_KEY: Array(UltraReplayData.names(data[4])),
+		UltraTimelineModel.ERRORS_KEY:
+		Array(UltraReplayData.names(data[5], UltraTimelineModel.MESSAGE_CHARS)),
 	}
 	return frame
 

@@ -92,12 +92,11 @@ func copy_errors() -> String:
 			var frame := replay.get_frame(i)
 			if frame == null:
 				continue
-			var errors: Variant = frame.game.get(UltraTimelineModel.ERRORS_KEY, [])
-			if errors is Array:
-				for message: Variant in errors as Array:
-					lines.append(
-						"[frame %d, %s] %s" % [i, format_time(i / replay.frame_rate), message]
-					)
+			var errors := UltraReplayData.names(
+				frame.game.get(UltraTimelineModel.ERRORS_KEY), UltraTimelineModel.MESSAGE_CHARS
+			)
+			for message in errors:
+				lines.append("[frame %d, %s] %s" % [i, format_time(i / replay.frame_rate), message])
 	var text := "\n".join(lines) if not lines.is_empty() else "no errors recorded"
 	DisplayServer.clipboard_set(text)
 	return text

@@ -11,6 +11,8 @@ extends RefCounted
 ## frame.game["actions"]      the input actions held
 ## frame.game["errors"]       the errors logged this frame
 ## [/codeblock]
+## A value of another type (from an odd file) is shown as its text, or skipped for a list of
+## names ([UltraReplayData]).
 
 ## Player debug key: the active state's name.
 const STATE_KEY := "state"
@@ -20,6 +22,8 @@ const ABILITIES_KEY := "abilities"
 const ACTIONS_KEY := "actions"
 ## Game debug key: the messages of the errors logged this frame.
 const ERRORS_KEY := "errors"
+## Most characters of an error message kept on a marker.
+const MESSAGE_CHARS := 2000
 
 
 ## A run of consecutive frames with the same value on one track: [member first] to [member last]
@@ -85,7 +89,7 @@ static func from_replay(replay: UltraReplay) -> UltraTimelineModel:
 		var frame := replay.get_frame(i)
 		if frame == null:
 			frame = UltraReplayFrame.new()  # undecodable: an empty frame on the timeline
-		var state := str(frame.player.get(STATE_KEY, ""))
+		var state := UltraReplayData.text(frame.player.get(STATE_KEY))
 		if i == 0 or state != previous_state:
 			model.state_spans.append(Span.new(state, i, i))
 			if i > 0:
@@ -93,9 +97,16 @@ static func from_replay(replay: UltraReplay) -> UltraTimelineModel:
 		else:
 			model.state_spans[-1].last = i
 		previous_state = state
-		_extend(model.ability_spans, open_abilities, _names(frame.player.get(ABILITIES_KEY)), i)
-		_extend(model.action_spans, open_actions, _names(frame.game.get(ACTIONS_KEY)), i)
-		for message in _names(frame.game.get(ERRORS_KEY)):
+		_extend(
+			model.ability_spans,
+			open_abilities,
+			UltraReplayData.names(frame.player.get(ABILITIES_KEY)),
+			i
+		)
+		_extend(
+			model.action_spans, open_actions, UltraReplayData.names(frame.game.get(ACTIONS_KEY)), i
+		)
+		for message in UltraReplayData.names(frame.game.get(ERRORS_KEY), MESSAGE_CHARS):
 			model.markers.append(Marker.new("error", i, message))
 	return model
 
@@ -150,19 +161,6 @@ func next_marker(frame: int, kind: String = "") -> Marker:
 		if marker.frame > frame:
 			return marker
 	return null
-
-
-static func _names(value: Variant) -> Array[String]:
-	var names: Array[String] = []
-	if value is Array:
-		for item: Variant in value as Array:
-			names.append(str(item))
-	elif value is Dictionary:
-		var dict := value as Dictionary
-		for key: Variant in dict:
-			if dict[key] == true:
-				names.append(str(key))
-	return names
 
 
 ## Extends or opens a span for every name present on [param frame], closing the others.
