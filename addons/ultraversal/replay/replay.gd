@@ -29,6 +29,10 @@ var last_error := ""
 var _frames: Array = []
 ## Ring storage start (index of the oldest frame in [member _frames]) when bounded and full.
 var _start := 0
+## The last frame decoded from a record, and that record: showing a frame asks for it several
+## times (playback, overlay, drawing while paused), and it is decoded once.
+var _decoded_record := PackedByteArray()
+var _decoded_frame: UltraReplayFrame
 
 
 ## The number of frames held.
@@ -61,7 +65,8 @@ func _push(frame: Variant) -> void:
 
 
 ## The frame at [param index] (0: the oldest held), or [code]null[/code] out of range or when an
-## encoded frame does not decode (then [member last_error] says why).
+## encoded frame does not decode (then [member last_error] says why). Asking for the same encoded
+## frame again returns the same decoded frame (read it, do not change it).
 func get_frame(index: int) -> UltraReplayFrame:
 	if index < 0 or index >= _frames.size():
 		return null
@@ -69,10 +74,16 @@ func get_frame(index: int) -> UltraReplayFrame:
 	var entry: Variant = _frames[slot]
 	if entry is UltraReplayFrame:
 		return entry as UltraReplayFrame
+	var record := entry as PackedByteArray
+	if _decoded_frame != null and record == _decoded_record:
+		return _decoded_frame
 	var error: Array[String] = []
-	var frame := UltraReplayFrame.decode(entry as PackedByteArray, error)
+	var frame := UltraReplayFrame.decode(record, error)
 	if frame == null:
 		last_error = "frame %d: %s" % [index, error[0] if not error.is_empty() else "invalid"]
+	else:
+		_decoded_record = record
+		_decoded_frame = frame
 	return frame
 
 

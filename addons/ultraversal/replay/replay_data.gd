@@ -33,6 +33,22 @@ const ELLIPSIS := "…"
 const _TEXT_ITEMS := 8
 ## Nesting written out in a value's text before the rest is cut.
 const _TEXT_DEPTH := 3
+## A well-formed UTF-8 multi-byte sequence, its bytes read as Latin-1 characters (no overlong
+## forms, no surrogates, nothing past U+10FFFF).
+const _UTF8_SEQUENCE := (
+	"[\\x{c2}-\\x{df}][\\x{80}-\\x{bf}]"
+	+ "|\\x{e0}[\\x{a0}-\\x{bf}][\\x{80}-\\x{bf}]"
+	+ "|[\\x{e1}-\\x{ec}\\x{ee}\\x{ef}][\\x{80}-\\x{bf}]{2}"
+	+ "|\\x{ed}[\\x{80}-\\x{9f}][\\x{80}-\\x{bf}]"
+	+ "|\\x{f0}[\\x{90}-\\x{bf}][\\x{80}-\\x{bf}]{2}"
+	+ "|[\\x{f1}-\\x{f3}][\\x{80}-\\x{bf}]{3}"
+	+ "|\\x{f4}[\\x{80}-\\x{8f}][\\x{80}-\\x{bf}]{2}"
+)
+
+static var _utf8_sequence: RegEx
+static var _json_string: RegEx
+static var _not_bracket: RegEx
+static var _innermost: RegEx
 
 
 #region Scalars
@@ -161,44 +177,35 @@ static func transform(value: Variant, fallback: Transform3D = Transform3D.IDENTI
 
 
 #region Text in files
-## Whether [param bytes] are valid UTF-8 text (checked without the engine's decoder, which logs
-## every bad byte). Pure ASCII, what recorders write, is checked natively.
+## Whether [param bytes] are valid UTF-8 text, checked without the engine's decoder (which logs
+## every bad byte): pure ASCII, what recorders write, at once; otherwise every well-formed
+## multi-byte sequence is removed and no byte ≥ 0x80 may be left.
 static func is_utf8(bytes: PackedByteArray) -> bool:
-	# Each byte ≥ 0x80 becomes two bytes when its Latin-1 reading is encoded back; a NUL ends the
-	# reading early. Either way the sizes differ and the bytes are checked one by one.
-	if bytes.get_string_from_ascii().to_utf8_buffer().size() == bytes.size():
+	# Read as Latin-1 each byte is one character; a byte ≥ 0x80 becomes two when encoded back.
+	# (A NUL ends both readings, and the engine's decoder stops there too.)
+	var latin := bytes.get_string_from_ascii()
+	if latin.to_utf8_buffer().size() == latin.length():
 		return true
-	var i := 0
-	var size := bytes.size()
-	while i < size:
-		var lead := bytes[i]
-		var follow := 0
-		var low := 0x80
-		var high := 0xbf
-		if lead < 0x80:
-			i += 1
-			continue
-		if lead >= 0xc2 and lead <= 0xdf:
-			follow = 1
-		elif lead >= 0xe0 and lead <= 0xef:
-			follow = 2
-			low = 0xa0 if lead == 0xe0 else 0x80
-			high = 0x9f if lead == 0xed else 0xbf
-		elif lead >= 0xf0 and lead <= 0xf4:
-			follow = 3
-			low = 0x90 if lead == 0xf0 else 0x80
-			high = 0x8f if lead == 0xf4 else 0xbf
-		else:
-			return false
-		if i + follow >= size:
-			return false
-		if bytes[i + 1] < low or bytes[i + 1] > high:
-			return false
-		for k in range(2, follow + 1):
-			if bytes[i + k] < 0x80 or bytes[i + k] > 0xbf:
-				return false
-		i += follow + 1
-	return true
+	if _utf8_sequence == null:
+		_utf8_sequence = RegEx.create_from_string(_UTF8_SEQUENCE)
+	var rest := _utf8_sequence.sub(latin, "", true)
+	return rest.to_utf8_buffer().size() == rest.length()
+
+
+## Whether the JSON text [param json] (already known to parse) nests no deeper than
+## [param levels], checked natively: its strings are dropped, then everything but brackets, then
+## the innermost pairs, one level a pass.
+static func json_within(json: String, levels: int = MAX_DEPTH) -> bool:
+	if _json_string == null:
+		_json_string = RegEx.create_from_string('"(?:[^"\\\\]++|\\\\.)*+"')
+		_not_bracket = RegEx.create_from_string("[^\\[\\]{}]++")
+		_innermost = RegEx.create_from_string("\\[\\]|\\{\\}")
+	var brackets := _not_bracket.sub(_json_string.sub(json, "", true), "", true)
+	for level in levels:
+		if brackets.is_empty():
+			return true
+		brackets = _innermost.sub(brackets, "", true)
+	return brackets.is_empty()
 
 
 ## [param bytes] as text when they are valid UTF-8 ([method is_utf8]), else [code]null[/code].

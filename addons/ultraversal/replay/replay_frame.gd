@@ -191,8 +191,10 @@ static func decode(bytes: PackedByteArray, error: Array[String] = []) -> UltraRe
 		var parser := JSON.new()
 		if parser.parse(json as String) != OK:
 			return _fail(error, "frame debug data is not valid JSON")
-		# Nesting is cut where the engine's own printing and comparing of values would fail.
-		var parsed: Variant = UltraReplayData.bounded(parser.data)
+		var parsed: Variant = parser.data
+		# Nesting is cut before the engine's own printing and comparing of values would fail.
+		if not UltraReplayData.json_within(json as String):
+			parsed = UltraReplayData.bounded(parsed)
 		if not parsed is Dictionary:
 			return _fail(error, "frame debug data is not a dictionary")
 		var debug := parsed as Dictionary
