@@ -76,19 +76,36 @@ func _record() -> void:
 
 
 ## [param payload] with what differs between two runs of the same input (the clock, the frame
-## rate, the date) set to fixed values, so a seed gives the same mutants every run.
+## rate, the engine's frame counter, the date) set to fixed values, so a seed gives the same
+## mutants every run.
 static func _steady(payload: PackedByteArray) -> PackedByteArray:
 	var plain := Plain.parse(payload)
 	var header: Dictionary = JSON.parse_string(plain.header.get_string_from_utf8())
 	header["metadata"] = {"scene": "fuzz", "saved": "2026-12-17T00:00:00"}
 	plain.header = JSON.stringify(header).to_utf8_buffer()
 	for i in plain.records.size():
-		var debug: Dictionary = Plain.debug_of(plain.records[i])
-		var game: Dictionary = debug["game"]
-		game["fps"] = 60.0
-		game["ticks_usec"] = i * 16667
+		var debug: Variant = Plain.debug_of(plain.records[i])
+		_fix_clocks(debug, i)
 		plain.records[i] = Plain.with_debug(plain.records[i], JSON.stringify(debug))
 	return plain.bytes()
+
+
+static func _fix_clocks(value: Variant, frame: int) -> void:
+	if value is Dictionary:
+		var dict := value as Dictionary
+		for key: Variant in dict:
+			match key:
+				"physics_frame":
+					dict[key] = frame
+				"ticks_usec":
+					dict[key] = frame * 16667
+				"fps":
+					dict[key] = 60.0
+				_:
+					_fix_clocks(dict[key], frame)
+	elif value is Array:
+		for item: Variant in value as Array:
+			_fix_clocks(item, frame)
 
 
 ## The decompressed stream of the replay at [param path].
@@ -578,10 +595,10 @@ func test_every_mutant_is_refused_with_a_message_or_read_to_the_end_by_every_rea
 	print(
 		(
 			(
-				"replay fuzz (seed %d): %d mutants, %d refused with a message, %d read to the end by"
-				+ " every reader; %d failures, %d preview bone poses checked"
+				"replay fuzz (seed %d, source %08x): %d mutants, %d refused with a message,"
+				+ " %d read to the end by every reader; %d failures, %d preview bone poses checked"
 			)
-			% [SEED, list.size(), _refused, _read, failures.size(), _preview_bones]
+			% [SEED, hash(_base), list.size(), _refused, _read, failures.size(), _preview_bones]
 		)
 	)
 	assert_eq(failures.size(), 0, "\n".join(failures))
