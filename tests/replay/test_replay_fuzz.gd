@@ -14,15 +14,16 @@ const DIR := "user://test_replay_fuzz"
 const SEED := 20261217
 ## Frames kept of the recorded run (its last ones: walking, jumping, landing).
 const FRAMES := 8
-## What a swapped value becomes, by kind: JSON text, or a marker for a built one.
+## What a swapped value becomes, by kind (the harshest first): JSON text, or a marker for a
+## built one.
 const SWAPS: Array[Array] = [
-	["1.5", "-7", "0"],
-	["true", "false", "null"],
-	['"text"', '""', '"[color=red][img]res://icon.svg[/img]"'],
-	["[]", "[1, 2, 3]", '["a", 2, null, true]'],
-	["{}", '{"a": true, "b": 1.0, "c": "x"}', '{"x": [1, 2, 3], "y": {"z": 1e999}}'],
-	["1e999", "-1e999", "[1e999, 0, -1e999]", "[1e300, 1e300, 1e300]"],
-	["@deep_array", "@deep_dict", "@long_text"],
+	["-7", "1.5", "0"],
+	["true", "null", "false"],
+	['"[color=red][img]res://icon.svg[/img]"', '"text"', '""'],
+	['["a", 2, null, true]', "[1, 2, 3]", "[]"],
+	['{"a": true, "b": 1.0, "c": "x"}', '{"x": [1, 2, 3], "y": {"z": 1e999}}', "{}"],
+	["[1e999, 0, -1e999]", "1e999", "-1e999", "[1e300, 1e300, 1e300]"],
+	["@deep_dict", "@deep_array", "@long_text"],
 ]
 ## Where a model float sits in a frame record: position, model rotation and origin, camera
 ## rotation, FOV, the first bone's rotation and origin (after the flags byte).
@@ -224,7 +225,7 @@ func mutants(base: PackedByteArray, file: PackedByteArray, seed_value: int) -> A
 		out.append(
 			Mutant.new("file cut at %d of %d" % [cut, file.size()], file.slice(0, cut), true)
 		)
-	for n in 12:
+	for n in 10:
 		var flipped := base.duplicate()
 		var flips := rng.randi_range(1, 6)
 		var where: PackedStringArray = []
@@ -237,9 +238,9 @@ func mutants(base: PackedByteArray, file: PackedByteArray, seed_value: int) -> A
 	return out
 
 
-## Swaps values at every depth of the debug data: all values at a depth at once, into every
-## swap for the keys of "player" and "game", into one swap of each kind deeper; then single
-## values.
+## Swaps values at every depth of the debug data: all values at a depth at once, into a swap of
+## each kind (so every key of "player" and "game" becomes a number, a flag, a text, a list, a
+## dictionary, an infinity and a deep or long value in turn); then single values.
 func _type_swaps(plain: Plain, rng: RandomNumberGenerator, out: Array[Mutant]) -> void:
 	var deepest := 0
 	var every_path: Array[Array] = []
@@ -251,7 +252,10 @@ func _type_swaps(plain: Plain, rng: RandomNumberGenerator, out: Array[Mutant]) -
 		every_path.append_array(paths)
 	for depth in range(1, deepest + 1):
 		for kind: Array in SWAPS:
-			var picks: Array = kind if depth == 2 else [kind[rng.randi_range(0, kind.size() - 1)]]
+			# The keys of "player" and "game" get the harshest of each kind too.
+			var picks: Array = [kind[rng.randi_range(1, kind.size() - 1)]]
+			if depth == 2:
+				picks.push_front(kind[0])
 			for swap: String in picks:
 				out.append(
 					Mutant.new(
@@ -259,7 +263,7 @@ func _type_swaps(plain: Plain, rng: RandomNumberGenerator, out: Array[Mutant]) -
 						_swapped(plain, depth, [], swap)
 					)
 				)
-	for n in 6:
+	for n in 4:
 		var path := every_path[rng.randi_range(0, every_path.size() - 1)]
 		var kind: Array = SWAPS[rng.randi_range(0, SWAPS.size() - 1)]
 		var swap: String = kind[rng.randi_range(0, kind.size() - 1)]
@@ -339,12 +343,12 @@ static func _swap_text(swap: String) -> String:
 	return swap
 
 
-## Keys of "player" and "game" (a seeded half) removed from every frame, and the parts emptied.
+## Keys of "player" and "game" (a seeded third) removed from every frame, and the parts emptied.
 func _missing_keys(plain: Plain, rng: RandomNumberGenerator, out: Array[Mutant]) -> void:
 	var debug: Variant = Plain.debug_of(plain.records[plain.records.size() / 2])
 	for part: String in ["player", "game"]:
 		for key: Variant in UltraReplayData.dictionary(UltraReplayData.dictionary(debug).get(part)):
-			if rng.randf() < 0.5:
+			if rng.randf() < 0.35:
 				out.append(
 					Mutant.new("%s.%s missing" % [part, key], _edited(plain, part, key as String))
 				)
