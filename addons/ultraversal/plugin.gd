@@ -9,8 +9,11 @@ const AUTOLOAD_PATH := "res://addons/ultraversal/state_machine/state_machine.gd"
 const TimelineDock := preload("editor/timeline_dock.gd")
 const DebuggerPlugin := preload("editor/debugger_plugin.gd")
 const ReplayPreview := preload("editor/replay_preview.gd")
-## Project setting: the model scene the 3D preview poses (default: the project's mannequin).
+## Project setting (Project Settings → Ultraversal → Replay): the model scene the 3D preview poses.
 const PREVIEW_MODEL_SETTING := "ultraversal/replay/preview_model"
+## Its default: the parkour player's mannequin. The addon download carries it under
+## [code]res://addons/ultraversal/parkour/[/code], and `make package` rewrites this path to
+## there (docs/PACKAGING.md), so the default exists in a project that has only the addon.
 const DEFAULT_PREVIEW_MODEL := "res://scenes/mannequin/mannequin.tscn"
 
 var _dock: EditorDock
@@ -30,6 +33,7 @@ func _disable_plugin() -> void:
 
 
 func _enter_tree() -> void:
+	_register_settings()
 	_timeline = TimelineDock.new()
 	_dock = EditorDock.new()
 	_dock.title = "Replay"
@@ -49,13 +53,6 @@ func _enter_tree() -> void:
 	_timeline.live_save_requested.connect(func() -> void: _debugger.broadcast("ultraversal:save"))
 	_timeline.frame_selected.connect(_show_preview)
 	scene_changed.connect(func(_root: Node) -> void: _remove_preview())
-
-
-func _ready() -> void:
-	# `make editor-shot` starts the editor with these set to photograph the dock.
-	var shot := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT")
-	if not shot.is_empty():
-		_take_editor_shot.call_deferred(shot)
 
 
 func _exit_tree() -> void:
@@ -81,6 +78,13 @@ func _show_preview(frame: UltraReplayFrame) -> void:
 		var path := str(ProjectSettings.get_setting(PREVIEW_MODEL_SETTING, DEFAULT_PREVIEW_MODEL))
 		if ResourceLoader.exists(path):
 			_preview.model_scene = load(path) as PackedScene
+		else:
+			push_warning(
+				(
+					"[ultraversal] replay preview: no model at %s (Project Settings → %s)"
+					% [path, PREVIEW_MODEL_SETTING]
+				)
+			)
 		root.add_child(_preview)
 	_preview.show_frame(frame)
 
@@ -91,30 +95,20 @@ func _remove_preview() -> void:
 	_preview = null
 
 
-## Opens a scene and a replay, shows the dock at a frame, saves a picture of the editor and quits
-## (ULTRAVERSAL_EDITOR_SHOT=<png>, _SCENE=<res path>, _REPLAY=<file>, _FRAME=<index>).
-func _take_editor_shot(path: String) -> void:
-	for i in 60:
-		await get_tree().process_frame
-	# After the editor restored its last session, which may switch to another scene tab.
-	var scene := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_SCENE")
-	if not scene.is_empty():
-		EditorInterface.open_scene_from_path(scene)
-	for i in 30:
-		await get_tree().process_frame
-	var replay := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_REPLAY")
-	if not replay.is_empty():
-		var problem := _timeline.open_file(replay)
-		if not problem.is_empty():
-			printerr("[ultraversal] editor shot: ", problem)
-	_dock.make_visible()
-	var frame := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_FRAME")
-	if frame.is_valid_int():
-		_timeline.select_frame(frame.to_int())
-	for i in 30:
-		await get_tree().process_frame
-	await RenderingServer.frame_post_draw
-	var image := EditorInterface.get_base_control().get_viewport().get_texture().get_image()
-	var error := image.save_png(path)
-	print("[ultraversal] editor shot %s: %s" % [path, error_string(error)])
-	get_tree().quit()
+## Shows the preview model's setting in Project Settings (saved only when changed).
+func _register_settings() -> void:
+	if not ProjectSettings.has_setting(PREVIEW_MODEL_SETTING):
+		ProjectSettings.set_setting(PREVIEW_MODEL_SETTING, DEFAULT_PREVIEW_MODEL)
+	ProjectSettings.set_initial_value(PREVIEW_MODEL_SETTING, DEFAULT_PREVIEW_MODEL)
+	(
+		ProjectSettings
+		. add_property_info(
+			{
+				"name": PREVIEW_MODEL_SETTING,
+				"type": TYPE_STRING,
+				"hint": PROPERTY_HINT_FILE,
+				"hint_string": "*.tscn,*.scn",
+			}
+		)
+	)
+	ProjectSettings.set_as_basic(PREVIEW_MODEL_SETTING, true)

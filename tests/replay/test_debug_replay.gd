@@ -55,6 +55,23 @@ func test_leaving_playback_resumes_the_game_and_recording() -> void:
 	assert_eq(recorder.replay.frame_count(), 3, "recording again from nothing")
 
 
+func test_leaving_playback_by_its_key_mid_frame_logs_no_error() -> void:
+	await step_physics(10)
+	debug_replay.start_playback()
+	await step_physics(3)
+	# F5 arrives as an input event, before the playback's own physics step of that frame.
+	var key := InputEventAction.new()
+	key.action = UltraInputActions.DEBUG_REPLAY
+	key.pressed = true
+	Input.parse_input_event(key)
+	key = key.duplicate() as InputEventAction
+	key.pressed = false
+	Input.parse_input_event(key)
+	await step_physics(3)
+	assert_false(debug_replay.is_playing_back(), "F5 left the replay")
+	assert_eq(Array(logged_errors()), [], "no handler ran on the freed playback's parts")
+
+
 func test_the_playback_bar_toggles_the_overlay() -> void:
 	await step_physics(5)
 	debug_replay.start_playback()

@@ -99,7 +99,9 @@ func start_playback(replay: UltraReplay = null) -> bool:
 	playback.player = _player
 	add_child(playback)
 	playback.frame_shown.connect(
-		func(_i: int, f: UltraReplayFrame) -> void: replay_camera.follow_frame(f)
+		func(_i: int, f: UltraReplayFrame) -> void:
+			if replay_camera != null:
+				replay_camera.follow_frame(f)
 	)
 	playback.replay = replay
 	_layer = CanvasLayer.new()
@@ -124,6 +126,10 @@ func start_playback(replay: UltraReplay = null) -> bool:
 func stop_playback() -> void:
 	if not is_playing_back():
 		return
+	# Left from an input event, the playback would still play this frame (its node is only
+	# freed at the frame's end) into the parts set to null below.
+	playback.frame_shown.disconnect(_on_frame_shown)
+	playback.process_mode = Node.PROCESS_MODE_DISABLED
 	for node: Node in [_layer, playback, replay_camera, _player]:
 		if is_instance_valid(node):
 			node.queue_free()

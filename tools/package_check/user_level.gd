@@ -1,0 +1,119 @@
+extends SceneTree
+## Test script of [code]make package-check[/code]: what a game developer does after installing
+## the addon download and enabling the plugin, run headless at a fixed 60 Hz.
+##
+## Makes a level of their own (a floor and the addon's ready player instanced into it), saves
+## it as a scene, plays it, holds W (a physical key event, through the player's default
+## bindings) for 2 s and measures how far the player walked; then presses F3, F4 and F5 and
+## checks the overlay, the live cast drawing and the replay answered. Prints
+## [code]PACKAGE_CHECK …[/code] lines; exit code 1 when anything failed.
+## [br]tools/package_check.py copies it to the checked project's root.
+
+## Where the addon download puts the ready player.
+const PLAYER := "res://addons/ultraversal/parkour/scenes/player/player.tscn"
+## The user's level, saved like one made in the editor.
+const LEVEL := "res://my_level.tscn"
+## How far forward held for 2 s must carry the player, metres.
+const MIN_DISTANCE := 1.0
+
+var _failures := 0
+
+
+func _initialize() -> void:
+	_run.call_deferred()
+
+
+func _run() -> void:
+	var error := ResourceSaver.save(_packed_level(), LEVEL)
+	if error != OK:
+		_fail("saving %s: %s" % [LEVEL, error_string(error)])
+		quit(1)
+		return
+	var level := (load(LEVEL) as PackedScene).instantiate() as Node3D
+	root.add_child(level)
+	var player := level.get_node("Player") as CharacterBody3D
+	await _physics_frames(30)
+	var start := player.global_position
+	_key(KEY_W, true)
+	await _physics_frames(120)
+	_key(KEY_W, false)
+	var moved := Vector2(player.global_position.x - start.x, player.global_position.z - start.z)
+	print("PACKAGE_CHECK moved %.2f m in 2 s with W held" % moved.length())
+	if not moved.length() >= MIN_DISTANCE:
+		_fail("the player moved %.2f m, less than %.1f m" % [moved.length(), MIN_DISTANCE])
+	await _check_debug_keys(player)
+	print("PACKAGE_CHECK %s" % ("passed" if _failures == 0 else "%d failed" % _failures))
+	quit(0 if _failures == 0 else 1)
+
+
+## A level as a user builds it: a root, a floor on the default physics layer, a light, the player.
+func _packed_level() -> PackedScene:
+	var level := Node3D.new()
+	level.name = "MyLevel"
+	var floor_body := StaticBody3D.new()
+	floor_body.name = "Floor"
+	level.add_child(floor_body)
+	var shape := CollisionShape3D.new()
+	var box := BoxShape3D.new()
+	box.size = Vector3(40, 1, 40)
+	shape.shape = box
+	shape.position.y = -0.5
+	floor_body.add_child(shape)
+	var light := DirectionalLight3D.new()
+	level.add_child(light)
+	var player := (load(PLAYER) as PackedScene).instantiate() as Node3D
+	player.name = "Player"
+	level.add_child(player)
+	for node: Node in [floor_body, shape, light, player]:
+		node.owner = level
+	var packed := PackedScene.new()
+	packed.pack(level)
+	level.free()
+	return packed
+
+
+## F3 toggles the overlay, F4 the live cast drawing, F5 starts and ends the replay.
+func _check_debug_keys(player: Node) -> void:
+	var overlay := player.get_node("HUD/DebugOverlay") as UltraDebugOverlay
+	var replay := player.get_node("DebugReplay") as UltraDebugReplay
+	var was_visible := overlay.visible
+	await _tap(KEY_F3)
+	_expect(overlay.visible != was_visible, "F3 toggles the debug overlay")
+	var was_drawing := overlay.draw_live
+	await _tap(KEY_F4)
+	_expect(overlay.draw_live != was_drawing, "F4 toggles the live cast drawing")
+	await _tap(KEY_F5)
+	_expect(replay.is_playing_back(), "F5 starts the replay")
+	await _tap(KEY_F5)
+	_expect(not replay.is_playing_back(), "F5 again ends the replay")
+
+
+func _tap(key: Key) -> void:
+	_key(key, true)
+	await _physics_frames(2)
+	_key(key, false)
+	await _physics_frames(2)
+
+
+func _key(key: Key, pressed: bool) -> void:
+	var event := InputEventKey.new()
+	event.physical_keycode = key
+	event.keycode = key
+	event.pressed = pressed
+	Input.parse_input_event(event)
+
+
+func _physics_frames(count: int) -> void:
+	for i in count:
+		await physics_frame
+
+
+func _expect(condition: bool, what: String) -> void:
+	print("PACKAGE_CHECK %s: %s" % [what, "yes" if condition else "NO"])
+	if not condition:
+		_failures += 1
+
+
+func _fail(message: String) -> void:
+	printerr("PACKAGE_CHECK failed: ", message)
+	_failures += 1
