@@ -3,6 +3,7 @@
 #   make test    install what is missing, then format check, lint and every test suite
 #   make bench   benchmarks (BENCH <name> <value> <unit> lines)
 #   make shots   re-take the README and tutorial pictures
+#   make package the Asset Library downloads and listings in out/package/ (docs/PACKAGING.md)
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
@@ -17,10 +18,11 @@ GD_DIRS := addons/ultraversal scenes states drivers tests tutorials tools
 GD_FILES = $(shell find $(GD_DIRS) -name '*.gd' 2>/dev/null | sort)
 export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
 
-.PHONY: help setup godot test format format-check lint unit play bench shots replay-check editor-shot clean
+.PHONY: help setup godot test format format-check lint unit play bench shots replay-check editor-shot clean \
+	package package-check asset-library-branch
 
 help:
-	@sed -n '2,5p' Makefile | sed 's/^# *//'
+	@sed -n '2,6p' Makefile | sed 's/^# *//'
 
 ## Set-up -------------------------------------------------------------------
 $(VENV)/.installed: requirements.txt
@@ -68,7 +70,10 @@ test: setup
 	echo "== gdlint"; if $(GDLINT) $(GD_FILES); then lnt=1; else lnt=0; status=1; fi; \
 	echo "== test suites (headless, fixed 60 Hz)"; rm -f out/junit.xml; \
 	$(VENV)/bin/python tools/run_tests.py --parallel 2 --junit-xml out/junit.xml || status=1; \
-	$(PYTHON) tools/summary.py out/junit.xml $$fmt $$lnt || status=1; \
+	echo "== package check (both Asset Library downloads installed into new projects)"; \
+	rm -f out/package_junit.xml; $(PYTHON) tools/package.py >/dev/null || status=1; \
+	$(PYTHON) tools/package_check.py --junit out/package_junit.xml || status=1; \
+	$(PYTHON) tools/summary.py out/junit.xml $$fmt $$lnt out/package_junit.xml || status=1; \
 	exit $$status
 
 ## Running ------------------------------------------------------------------
@@ -100,16 +105,33 @@ shots: setup
 # A picture of the editor with the replay dock open: EDITOR_SHOT=<png> REPLAY=<file>
 # [SCENE=res://…] [FRAME=n].
 EDITOR_SHOT ?= out/editor_dock.png
+# The tool is tools/editor_shot.gd (not shipped): the editor runs inside its SceneTree.
 editor-shot: setup
 	ULTRAVERSAL_EDITOR_SHOT=$(abspath $(EDITOR_SHOT)) ULTRAVERSAL_EDITOR_SHOT_REPLAY=$(abspath $(REPLAY)) \
 	ULTRAVERSAL_EDITOR_SHOT_SCENE=$(SCENE) ULTRAVERSAL_EDITOR_SHOT_FRAME=$(FRAME) \
-		$(GODOT_SH) --gfx --path . --editor --rendering-driver opengl3 2>&1 | grep -E 'ultraversal|ERROR' || true
+		$(GODOT_SH) --gfx --path . --editor --rendering-driver opengl3 --script res://tools/editor_shot.gd \
+		2>&1 | grep -E 'ultraversal|ERROR' | grep -v 'at exit' || true
 
 # A replay file's summary, or a one-line error and a non-zero exit for a bad one.
 replay-check: setup
 	@[ -n "$(FILE)" ] || { echo "usage: make replay-check FILE=path/to/run.uvreplay"; exit 2; }
 	@$(GODOT_SH) --headless --path . -s res://tools/replay_check.gd -- "$(abspath $(FILE))" 2>&1 \
 		| grep -Ev '^(Godot Engine|$$)'; exit $${PIPESTATUS[0]}
+
+## Packaging (docs/PACKAGING.md) ---------------------------------------------
+# out/package/: ultraversal-addon-<version>.zip, ultraversal-project-<version>.zip and their
+# listings; <version> is addons/ultraversal/plugin.cfg's.
+package:
+	$(PYTHON) tools/package.py
+
+# Installs each zip into a new project as the editor's installer does and plays it headless.
+package-check: setup package
+	$(PYTHON) tools/package_check.py --junit out/package_junit.xml
+
+# Commits the addon download's tree on branch asset-library (the addon listing's download
+# commit; push it, then give that commit to the Asset Library).
+asset-library-branch:
+	$(PYTHON) tools/package.py --branch asset-library
 
 clean:
 	rm -rf .godot .gd-tools out addons/gd-tools-test addons/gd-tools-coverage addons/gd-tools-editor

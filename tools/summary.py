@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Prints the closing line of `make test`: `N passed, N failed`.
 
-Usage: summary.py <junit.xml> <format_ok 0|1> <lint_ok 0|1>
+Usage: summary.py <junit.xml> <format_ok 0|1> <lint_ok 0|1> [more junit.xml ...]
 The format check and the lint each count as one check; every test case of the
-JUnit report counts as one. Exits non-zero when anything failed or the report
+JUnit reports counts as one (a missing report counts as one failure). Exits non-zero when anything failed or the report
 is missing.
 """
 import sys
@@ -19,13 +19,13 @@ def main() -> int:
     if not lint_ok:
         print("FAILED gdlint")
     skipped = 0
-    try:
-        root = ET.parse(path).getroot()
-    except (OSError, ET.ParseError) as error:
-        print(f"no test report ({error})")
-        failed += 1
-        root = None
-    if root is not None:
+    for path in [path, *sys.argv[4:]]:
+        try:
+            root = ET.parse(path).getroot()
+        except (OSError, ET.ParseError) as error:
+            print(f"no test report ({error})")
+            failed += 1
+            continue
         for case in root.iter("testcase"):
             if case.find("failure") is not None or case.find("error") is not None:
                 failed += 1

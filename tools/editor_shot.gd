@@ -1,38 +1,41 @@
-@tool
-extends EditorPlugin
+extends SceneTree
 ## Photographs the editor with Ultraversal's Replay dock open, then quits (`make editor-shot`).
 ##
-## A development tool, not part of the shipped plugin: the Makefile enables it for one editor
-## run through an [code]override.cfg[/code] next to [code]project.godot[/code] (which it deletes
-## afterwards), next to the Ultraversal plugin whose dock it finds in the editor's tree.
+## A development tool, not part of the shipped plugin: Godot runs the editor inside this
+## [SceneTree] ([code]--editor --script res://tools/editor_shot.gd[/code]); once the editor
+## and the Ultraversal plugin are up it finds the plugin's dock in the editor's tree, opens a
+## scene and a replay, selects a frame and saves a picture of the whole editor.
 ## [br]Environment: [code]ULTRAVERSAL_EDITOR_SHOT[/code]=<png> (required),
 ## [code]_SCENE[/code]=<res path>, [code]_REPLAY[/code]=<file>, [code]_FRAME[/code]=<index>.
 
 const TimelineDock := preload("res://addons/ultraversal/editor/timeline_dock.gd")
+## Frames to let the editor load and restore its last session before the shot starts.
+const SETTLE_FRAMES := 90
 
 
-func _ready() -> void:
+func _initialize() -> void:
 	var shot := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT")
-	if shot.is_empty():
-		printerr("[ultraversal] editor shot: ULTRAVERSAL_EDITOR_SHOT is not set")
+	if shot.is_empty() or not Engine.is_editor_hint():
+		printerr("[ultraversal] editor shot: run with --editor and ULTRAVERSAL_EDITOR_SHOT=<png>")
+		quit(2)
 		return
 	_take_editor_shot.call_deferred(shot)
 
 
 ## Opens a scene and a replay, shows the dock at a frame, saves a picture of the editor and quits.
 func _take_editor_shot(path: String) -> void:
-	for i in 60:
-		await get_tree().process_frame
+	for i in SETTLE_FRAMES:
+		await process_frame
 	# After the editor restored its last session, which may switch to another scene tab.
 	var scene := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_SCENE")
 	if not scene.is_empty():
 		EditorInterface.open_scene_from_path(scene)
 	for i in 30:
-		await get_tree().process_frame
+		await process_frame
 	var timeline := _find_timeline(EditorInterface.get_base_control())
 	if timeline == null:
 		printerr("[ultraversal] editor shot: no Replay dock (is the Ultraversal plugin enabled?)")
-		get_tree().quit(1)
+		quit(1)
 		return
 	var replay := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_REPLAY")
 	if not replay.is_empty():
@@ -46,12 +49,12 @@ func _take_editor_shot(path: String) -> void:
 	if frame.is_valid_int():
 		timeline.select_frame(frame.to_int())
 	for i in 30:
-		await get_tree().process_frame
+		await process_frame
 	await RenderingServer.frame_post_draw
 	var image := EditorInterface.get_base_control().get_viewport().get_texture().get_image()
 	var error := image.save_png(path)
 	print("[ultraversal] editor shot %s: %s" % [path, error_string(error)])
-	get_tree().quit()
+	quit()
 
 
 ## The Replay dock's timeline under [param node], or null.
