@@ -37,6 +37,7 @@ func _take_editor_shot(path: String) -> void:
 		printerr("[ultraversal] editor shot: no Replay dock (is the Ultraversal plugin enabled?)")
 		quit(1)
 		return
+	print("[ultraversal] editor shot: the Replay dock is up")
 	var replay := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_REPLAY")
 	if not replay.is_empty():
 		var problem := timeline.open_file(replay)
