@@ -4,8 +4,9 @@ extends SceneTree
 ##
 ## Makes a level of their own (a floor and the addon's ready player instanced into it), saves
 ## it as a scene, plays it, holds W (a physical key event, through the player's default
-## bindings) for 2 s and measures how far the player walked; then presses F3, F4 and F5 and
-## checks the overlay, the live cast drawing and the replay answered. Prints
+## bindings) for 2 s and measures how far the player walked; pushes the gamepad's sticks (walk,
+## look); then presses F3, F4 and F5 and checks the overlay, the live cast drawing and the
+## replay answered. Prints
 ## [code]PACKAGE_CHECK …[/code] lines; exit code 1 when anything failed.
 ## [br]tools/package_check.py copies it to the checked project's root.
 
@@ -41,6 +42,7 @@ func _run() -> void:
 	print("PACKAGE_CHECK moved %.2f m in 2 s with W held" % moved.length())
 	if not moved.length() >= MIN_DISTANCE:
 		_fail("the player moved %.2f m, less than %.1f m" % [moved.length(), MIN_DISTANCE])
+	await _check_gamepad(player as UltraPlayer)
 	await _check_debug_keys(player)
 	print("PACKAGE_CHECK %s" % ("passed" if _failures == 0 else "%d failed" % _failures))
 	quit(0 if _failures == 0 else 1)
@@ -72,6 +74,21 @@ func _packed_level() -> PackedScene:
 	return packed
 
 
+## The left stick walks the player too, the right stick turns its look.
+func _check_gamepad(player: UltraPlayer) -> void:
+	var start := player.global_position
+	var look := player.look_angle
+	_stick(JOY_AXIS_LEFT_Y, -1.0)
+	_stick(JOY_AXIS_RIGHT_X, 1.0)
+	await _physics_frames(60)
+	_stick(JOY_AXIS_LEFT_Y, 0.0)
+	_stick(JOY_AXIS_RIGHT_X, 0.0)
+	var moved := (player.global_position - start) * Vector3(1, 0, 1)
+	print("PACKAGE_CHECK left stick: moved %.2f m in 1 s" % moved.length())
+	_expect(moved.length() >= MIN_DISTANCE / 2.0, "the left stick walks the player")
+	_expect(not is_equal_approx(player.look_angle.x, look.x), "the right stick turns the look")
+
+
 ## F3 toggles the overlay, F4 the live cast drawing, F5 starts and ends the replay.
 func _check_debug_keys(player: Node) -> void:
 	var overlay := player.get_node("HUD/DebugOverlay") as UltraDebugOverlay
@@ -100,6 +117,14 @@ func _key(key: Key, pressed: bool) -> void:
 	event.physical_keycode = key
 	event.keycode = key
 	event.pressed = pressed
+	Input.parse_input_event(event)
+
+
+func _stick(axis: JoyAxis, value: float) -> void:
+	var event := InputEventJoypadMotion.new()
+	event.device = 0
+	event.axis = axis
+	event.axis_value = value
 	Input.parse_input_event(event)
 
 
