@@ -44,6 +44,7 @@ func _run() -> void:
 		_fail("the player moved %.2f m, less than %.1f m" % [moved.length(), MIN_DISTANCE])
 	await _check_gamepad(player as UltraPlayer)
 	await _check_debug_keys(player)
+	_check_preview_model()
 	print("PACKAGE_CHECK %s" % ("passed" if _failures == 0 else "%d failed" % _failures))
 	quit(0 if _failures == 0 else 1)
 
@@ -72,6 +73,17 @@ func _packed_level() -> PackedScene:
 	packed.pack(level)
 	level.free()
 	return packed
+
+
+## The Replay dock's default preview model exists in a project that has only the addon.
+func _check_preview_model() -> void:
+	var plugin := load("res://addons/ultraversal/plugin.gd") as GDScript
+	var path := str(plugin.get_script_constant_map().get("DEFAULT_PREVIEW_MODEL", ""))
+	var scene := load(path) as PackedScene if ResourceLoader.exists(path) else null
+	var model := scene.instantiate() if scene != null else null
+	_expect(model is UltraPlayerModel, "the Replay dock's default preview model %s loads" % path)
+	if model != null:
+		model.free()
 
 
 ## The left stick walks the player too, the right stick turns its look.
