@@ -270,6 +270,38 @@ def check_main_scene(project: Path) -> None:
         raise CheckFailed("Godot printed nothing")
 
 
+def check_refusals() -> None:
+    """tools/package.py refuses an addon download that would break where it is installed."""
+    good = package.build_addon(package.project_files(), package.version())
+    player = f"{package.KIT}/{package.PLAYER_SCENE}"
+    broken = {
+        "a res:// path to a file it lacks": {
+            player: good.files[player] + b'\n[ext_resource path="res://states/missing.gd"]\n'
+        },
+        "a file outside the addon": {"scenes/levels/course.tscn": b""},
+        "two scripts with one class_name": {
+            f"{package.KIT}/states/copy.gd": b"class_name ParkourMoving\nextends Node\n"
+        },
+    }
+    accepted = []
+    for what, change in broken.items():
+        download = package.Download(good.name, dict(good.files, **change))
+        try:
+            package.check_addon(download)
+            accepted.append(what)
+        except package.PackageError:
+            pass
+    missing_player = package.Download(good.name, dict(good.files))
+    del missing_player.files[player]
+    try:
+        package.check_addon(missing_player)
+        accepted.append("no player scene")
+    except package.PackageError:
+        pass
+    if accepted:
+        raise CheckFailed("accepted a download with " + ", ".join(accepted))
+
+
 def check_archives(addon_zip: Path, project_zip: Path) -> str | None:
     """The zips hold what `git archive` gives for the listings' commits."""
     ver = package.version()
@@ -327,6 +359,7 @@ def main() -> int:
         if report.run("project_import", check_import, project):
             report.run("project_editor_opens", check_editor, project)
             report.run("project_main_scene_runs", check_main_scene, project)
+    report.run("package_refuses_broken_downloads", check_refusals)
     report.run("archives_match_listings", check_archives, addon_zip, project_zip)
     report.write_junit(Path(args.junit))
     failed = sum(1 for case in report.cases if case[2])
