@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Prints the closing line of `make test`: `N passed, N failed`.
 
-Usage: summary.py <junit.xml> <format_ok 0|1> <lint_ok 0|1> ["<name>=0|1" ...]
-The format check, the lint and each further named check (e.g. "editor play
-check=1") count as one check; every test case of the JUnit report counts as one. Exits non-zero when anything failed or the report
-is missing.
+Usage: summary.py <junit.xml> <format_ok 0|1> <lint_ok 0|1> [more ...]
+Each further argument is either another JUnit report (a path ending in .xml) or
+a named check "<name>=0|1" (e.g. "editor play check=1"). The format check, the
+lint and each named check count as one check; every test case of the JUnit
+reports counts as one (a missing report counts as one failure). Exits non-zero
+when anything failed or a report is missing.
 """
 import sys
 import xml.etree.ElementTree as ET
@@ -18,21 +20,25 @@ def main() -> int:
         print("FAILED gdformat --check (run `make format`)")
     if not lint_ok:
         print("FAILED gdlint")
-    for check in sys.argv[4:]:
-        name, _, ok = check.rpartition("=")
+    reports = [path]
+    for extra in sys.argv[4:]:
+        if extra.endswith(".xml"):
+            reports.append(extra)
+            continue
+        name, _, ok = extra.rpartition("=")
         if ok == "1":
             passed += 1
         else:
             failed += 1
-            print(f"FAILED {name or check}")
+            print(f"FAILED {name or extra}")
     skipped = 0
-    try:
-        root = ET.parse(path).getroot()
-    except (OSError, ET.ParseError) as error:
-        print(f"no test report ({error})")
-        failed += 1
-        root = None
-    if root is not None:
+    for report in reports:
+        try:
+            root = ET.parse(report).getroot()
+        except (OSError, ET.ParseError) as error:
+            print(f"no test report ({error})")
+            failed += 1
+            continue
         for case in root.iter("testcase"):
             if case.find("failure") is not None or case.find("error") is not None:
                 failed += 1
