@@ -16,8 +16,12 @@ GDFORMAT := $(VENV)/bin/gdformat
 GD_DIRS := addons/ultraversal scenes states drivers tests tutorials tools
 GD_FILES = $(shell find $(GD_DIRS) -name '*.gd' 2>/dev/null | sort)
 export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
+# The test runner: auto = GUT 9.6 when addons/gut holds it (else `make test` tries to download it
+# into .cache/), else gd-tools; RUNNER=gd-tools or RUNNER=gut to choose.
+RUNNER ?= auto
+RUNNER_BASE := tests/framework/selected/ultra_test_base.gd
 
-.PHONY: help setup godot test format format-check lint unit play bench shots replay-check editor-shot clean
+.PHONY: FORCE help setup godot test format format-check lint unit play bench shots replay-check editor-shot clean
 
 help:
 	@sed -n '2,5p' Makefile | sed 's/^# *//'
@@ -37,7 +41,12 @@ addons/gd-tools-test/gd_tools_test.gd: $(VENV)/.installed
 	@git checkout -- .gitignore gdlintrc gdformatrc 2>/dev/null || true
 	@touch $@
 
-.godot/.ultraversal-imported: addons/gd-tools-test/gd_tools_test.gd project.godot
+# UltraTest's parent, GUT's or gd-tools' (tools/test_runner.py); rewritten only when the choice
+# changes, which then re-imports.
+$(RUNNER_BASE): FORCE addons/gd-tools-test/gd_tools_test.gd
+	@$(PYTHON) tools/test_runner.py select --runner $(RUNNER)
+
+.godot/.ultraversal-imported: addons/gd-tools-test/gd_tools_test.gd project.godot $(RUNNER_BASE)
 	$(GODOT_SH) --headless --import >out-import.log 2>&1 || (cat out-import.log; rm -f out-import.log; exit 1)
 	@rm -f out-import.log
 	@mkdir -p .godot && touch $@
@@ -46,7 +55,8 @@ addons/gd-tools-test/gd_tools_test.gd: $(VENV)/.installed
 out/.gdignore:
 	@mkdir -p out && touch $@
 
-setup: out/.gdignore $(VENV)/.installed godot addons/gd-tools-test/gd_tools_test.gd .godot/.ultraversal-imported
+setup: out/.gdignore $(VENV)/.installed godot addons/gd-tools-test/gd_tools_test.gd $(RUNNER_BASE) \
+	.godot/.ultraversal-imported
 
 ## Checks -------------------------------------------------------------------
 format:
@@ -60,14 +70,15 @@ lint: $(VENV)/.installed
 
 unit: setup
 	@mkdir -p out
-	$(VENV)/bin/python tools/run_tests.py --parallel 2 --junit-xml out/junit.xml
+	$(VENV)/bin/python tools/test_runner.py run --runner $(RUNNER) --junit-xml out/junit.xml --parallel 2
 
 test: setup
 	@mkdir -p out; status=0; \
 	echo "== gdformat --check"; if $(GDFORMAT) --check $(GD_FILES); then fmt=1; else fmt=0; status=1; fi; \
 	echo "== gdlint"; if $(GDLINT) $(GD_FILES); then lnt=1; else lnt=0; status=1; fi; \
 	echo "== test suites (headless, fixed 60 Hz)"; rm -f out/junit.xml; \
-	$(VENV)/bin/python tools/run_tests.py --parallel 2 --junit-xml out/junit.xml || status=1; \
+	$(VENV)/bin/python tools/test_runner.py run --runner $(RUNNER) --junit-xml out/junit.xml \
+		--parallel 2 || status=1; \
 	$(PYTHON) tools/summary.py out/junit.xml $$fmt $$lnt || status=1; \
 	exit $$status
 
@@ -112,4 +123,5 @@ replay-check: setup
 		| grep -Ev '^(Godot Engine|$$)'; exit $${PIPESTATUS[0]}
 
 clean:
-	rm -rf .godot .gd-tools out addons/gd-tools-test addons/gd-tools-coverage addons/gd-tools-editor
+	rm -rf .godot .gd-tools out addons/gd-tools-test addons/gd-tools-coverage addons/gd-tools-editor \
+		tests/framework/selected tests/framework/no_runner/.gdignore

@@ -88,9 +88,11 @@ func test_default_bindings_cover_keyboard_and_gamepad_for_movement() -> void:
 	assert_eq(UltraInputActions.events_for(&"no_such_action").size(), 0)
 
 
+# Folders holding a .gdignore are not part of the project for Godot (the runner adapters whose
+# runner is not installed, the runner stand-in once one is chosen).
 func _collect(dir_path: String, into: Array[String]) -> void:
 	var dir := DirAccess.open(dir_path)
-	if dir == null:
+	if dir == null or FileAccess.file_exists(dir_path.path_join(".gdignore")):
 		return
 	for file in dir.get_files():
 		if file.ends_with(".gd"):

@@ -36,7 +36,8 @@ func _check() -> void:
 func _scripts_under(dir_path: String) -> Array[String]:
 	var found: Array[String] = []
 	var dir := DirAccess.open(dir_path)
-	if dir == null:
+	# A folder holding a .gdignore is not part of the project for Godot.
+	if dir == null or FileAccess.file_exists(dir_path.path_join(".gdignore")):
 		return found
 	for file in dir.get_files():
 		if file.ends_with(".gd"):

@@ -2,11 +2,13 @@
 """Runs `gd-tools test`, accepting suites that extend our own test base class.
 
 gd-tools 0.9.0 discovers a suite only when its file says `extends GdToolsTest`
-word for word. Ultraversal's suites extend `UltraTest` (tests/framework/), which
-extends GdToolsTest; the GDScript runner runs them as they are, only the
-discovery's pattern is too narrow. This wrapper widens it to every class whose
-`extends` chain, read from the project's test scripts, reaches GdToolsTest,
-then hands over to the unchanged `gd-tools` command line.
+word for word. Ultraversal's suites extend `UltraTest` (tests/framework/), whose
+parent UltraTestBase this wrapper first makes gd-tools' (tools/test_runner.py
+select; GdToolsTest through tests/framework/runners/gd_tools.gd, re-importing
+when that changed the choice). The GDScript runner runs the suites as they are,
+only the discovery's pattern is too narrow: this wrapper widens it to every
+class whose `extends` chain, read from the project's test scripts, reaches
+UltraTest, then hands over to the unchanged `gd-tools` command line.
 
 Usage: run_tests.py [gd-tools test options...]
 """
@@ -18,12 +20,15 @@ from pathlib import Path
 from gd_tools.cli import cli
 from gd_tools.native_test import discovery
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import test_runner  # noqa: E402
+
 _CLASS = re.compile(r"^\s*class_name\s+(\w+)", re.MULTILINE)
 _EXTENDS = re.compile(r"^\s*extends\s+(\w+)", re.MULTILINE)
 
 
 def test_base_classes(root: Path) -> list[str]:
-    """Class names under tests/ whose extends chain reaches GdToolsTest."""
+    """Class names under tests/ whose extends chain reaches UltraTest."""
     parents: dict[str, str] = {}
     for path in (root / "tests").rglob("*.gd"):
         source = path.read_text(encoding="utf-8")
@@ -33,10 +38,10 @@ def test_base_classes(root: Path) -> list[str]:
     found = []
     for name in parents:
         seen, current = set(), name
-        while current in parents and current not in seen:
+        while current in parents and current not in seen and current != "UltraTest":
             seen.add(current)
             current = parents[current]
-        if current == "GdToolsTest":
+        if current == "UltraTest":
             found.append(name)
     return sorted(found)
 
@@ -44,7 +49,9 @@ def test_base_classes(root: Path) -> list[str]:
 def main() -> int:
     root = Path(__file__).resolve().parent.parent
     os.environ.setdefault("GODOT_BIN", str(root / "tools" / "godot_fixed.sh"))
-    names = "|".join(["GdToolsTest", *map(re.escape, test_base_classes(root))])
+    if test_runner.prepare("gd-tools") != 0:
+        return 1
+    names = "|".join(["GdToolsTest", "UltraTest", *map(re.escape, test_base_classes(root))])
     discovery._EXTENDS_RE = re.compile(rf"^\s*extends\s+(?:{names})(?:\s|$)", re.MULTILINE)
     return cli(["--project", str(root), "test", *sys.argv[1:]], standalone_mode=True)
 

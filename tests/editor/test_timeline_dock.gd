@@ -109,5 +109,5 @@ func test_the_timeline_maps_clicks_to_frames_past_the_track_names() -> void:
 	click.pressed = true
 	click.position = Vector2(TimelineView.GUTTER + 75.0, 10)
 	view._gui_input(click)
-	assert_signal_emitted_with_args(view, "frame_selected", [7])
+	assert_signal_emitted_with_parameters(view, "frame_selected", [7])
 	assert_eq(view.current_frame, 7)

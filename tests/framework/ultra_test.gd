@@ -1,17 +1,24 @@
 class_name UltraTest
-extends GdToolsTest
-## Base class of Ultraversal's test suites: what the runner lacks, in GUT 9's vocabulary.
+extends UltraTestBase
+## Base class of Ultraversal's test suites: GUT 9's [code]GutTest[/code] plus what the suites share.
 ##
 ## Adds near-equality for [Vector3], [Quaternion] and [Transform3D], scripted input (press and
 ## hold actions for N physics frames), scene instancing with automatic clean-up, and a capture
-## of engine errors. Only the [code]extends[/code] line above is runner-specific: a GUT user
-## changes it to [code]extends GutTest[/code] and the suites run unchanged.
+## of engine errors. [UltraTestBase] is the runner: GUT's [code]GutTest[/code] when
+## [code]addons/gut[/code] is installed, else gd-tools' [code]GdToolsTest[/code] speaking GUT's
+## names ([code]make setup[/code] generates the choice, see tests/framework/runners/). Suites
+## use GUT's API and these helpers, and never name a runner.
 ## [codeblock]
 ## func test_capsule_walks_forward() -> void:
 ##     var level := add_scene("res://tutorials/01_state_machine/state_machine_tutorial.tscn")
 ##     await hold_for(&"move_forward", 30)
 ##     assert_gt(level.get_node("%Capsule").position.z, 0.5)
 ## [/codeblock]
+## [b]Under both runners[/b]: GUT runs all of a suite's tests on one instance and all suites in
+## one process, gd-tools makes an instance per test; so [method before_each] sets every member a
+## test changes, and everything a test adds or connects is gone after [method after_each]. Both
+## runners fail a test that logs an engine error: errors provoked on purpose are checked through
+## [signal StateMachine.error_reported] ([method assert_error_reported]), not the log.
 
 ## The physics step every test runs at (the runner's Godot uses [code]--fixed-fps 60[/code]).
 const PHYSICS_DELTA := 1.0 / 60.0
@@ -41,6 +48,7 @@ class FrameClock:
 
 ## Call [code]super()[/code] first when a suite overrides it.
 func before_each() -> void:
+	reported_errors.clear()
 	_errors = UltraErrorCapture.new()
 	OS.add_logger(_errors)
 	_clock = FrameClock.new()
@@ -62,7 +70,12 @@ func after_each() -> void:
 		if server.error_reported.is_connected(_on_error_reported):
 			server.error_reported.disconnect(_on_error_reported)
 	if is_instance_valid(_clock):
-		_clock.free()
+		# The test usually resumed inside the clock's frame_done (GUT calls after_each right
+		# away): freeing it while it emits is refused, so it goes at the end of this frame, still
+		# in the tree (not an orphan) and with nothing connected any more.
+		_clock.set_physics_process(false)
+		_clock.queue_free()
+	_clock = null
 	for node in _added_nodes:
 		if is_instance_valid(node):
 			node.get_parent().remove_child(node)
@@ -71,65 +84,6 @@ func after_each() -> void:
 	if _errors != null:
 		OS.remove_logger(_errors)
 		_errors = null
-
-
-#region GUT-named assertions, typed
-# GdToolsTest declares these with untyped parameters, and Godot 4.6 then flags any Variant
-# argument (a Dictionary element, a Callable's result) as an unsafe call. Declaring the same
-# names with explicit Variant parameters keeps the suites strict and readable.
-
-
-## Asserts [param actual] == [param expected].
-func assert_eq(actual: Variant, expected: Variant, message: String = "") -> void:
-	@warning_ignore("unsafe_call_argument")
-	super(actual, expected, message)
-
-
-## Asserts [param actual] != [param expected].
-func assert_ne(actual: Variant, expected: Variant, message: String = "") -> void:
-	@warning_ignore("unsafe_call_argument")
-	super(actual, expected, message)
-
-
-## Asserts |[param actual] − [param expected]| ≤ [param max_delta].
-func assert_almost_eq(
-	actual: Variant, expected: Variant, max_delta: Variant, message: String = ""
-) -> void:
-	@warning_ignore("unsafe_call_argument")
-	super(actual, expected, max_delta, message)
-
-
-## Asserts [param actual] > [param expected].
-func assert_gt(actual: Variant, expected: Variant, message: String = "") -> void:
-	@warning_ignore("unsafe_call_argument")
-	super(actual, expected, message)
-
-
-## Asserts [param actual] < [param expected].
-func assert_lt(actual: Variant, expected: Variant, message: String = "") -> void:
-	@warning_ignore("unsafe_call_argument")
-	super(actual, expected, message)
-
-
-## Asserts [param value] is null.
-func assert_null(value: Variant, message: String = "") -> void:
-	@warning_ignore("unsafe_call_argument")
-	super(value, message)
-
-
-## Asserts [param value] is not null.
-func assert_not_null(value: Variant, message: String = "") -> void:
-	@warning_ignore("unsafe_call_argument")
-	super(value, message)
-
-
-## Asserts [param container] has [param element].
-func assert_has(container: Variant, element: Variant, message: String = "") -> void:
-	@warning_ignore("unsafe_call_argument")
-	super(container, element, message)
-
-
-#endregion
 
 
 #region Near-equality

@@ -171,7 +171,3 @@ func _length_prefixed(payload: PackedByteArray) -> PackedByteArray:
 	bytes.resize(4)
 	bytes.encode_u32(0, payload.size())
 	return bytes + payload
-
-
-func assert_string_contains(text: String, fragment: String) -> void:
-	assert_true(text.contains(fragment), "'%s' contains '%s'" % [text, fragment])

@@ -512,7 +512,3 @@ func test_logging_from_entity_metadata_lists_each_components_helpers() -> void:
 	var lines := "\n".join(printed_lines())
 	assert_string_contains(lines, "B loaded helpers [H1]")
 	assert_string_contains(lines, "-> A (by -)")
-
-
-func assert_string_contains(text: String, fragment: String, message: String = "") -> void:
-	assert_true(text.contains(fragment), _join(message, "'%s' contains '%s'" % [text, fragment]))
