@@ -11,6 +11,13 @@ var _captured: Dictionary[int, Array] = {}
 var _updates := 0
 
 
+## Call [code]super()[/code] first when a suite overrides it.
+func before_each() -> void:
+	super()
+	_captured.clear()
+	_updates = 0
+
+
 ## Instances the mannequin, with its skeleton updated only by [method advance]; returns it.
 func add_mannequin() -> UltraPlayerModel:
 	var model := add_scene(MANNEQUIN_PATH) as UltraPlayerModel

@@ -20,6 +20,9 @@ var skeleton_updates := 0
 func before_each() -> void:
 	super()
 	states.clear()
+	feet = [Vector3.ZERO, Vector3.ZERO]
+	hands = [Vector3.ZERO, Vector3.ZERO]
+	skeleton_updates = 0
 	StateMachine.state_switched.connect(_on_switched)
 	level = add_node(UltraTestLevel.new()) as UltraTestLevel
 

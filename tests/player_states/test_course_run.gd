@@ -12,6 +12,12 @@ var _finished_in := -1.0
 var _frame := 0
 
 
+func before_each() -> void:
+	super()
+	_finished_in = -1.0
+	_frame = 0
+
+
 func test_the_scripted_run_reaches_the_finish_in_time_through_every_move() -> void:
 	var course := (load(COURSE) as PackedScene).instantiate() as Node3D
 	course.set(&"start_spawn", "RunStart")

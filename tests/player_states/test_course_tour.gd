@@ -11,6 +11,12 @@ var _bad_bones := 0
 var _frames := 0
 
 
+func before_each() -> void:
+	super()
+	_bad_bones = 0
+	_frames = 0
+
+
 func test_a_minute_of_the_course_tour_has_no_error_and_no_nan() -> void:
 	var course := _course("Drop3")
 	var steps: Array = course.call(&"tour_steps")

@@ -184,7 +184,9 @@ func test_an_embedded_object_is_never_decoded() -> void:
 	var payload := _payload_of(path)
 	var header_length := payload.decode_u32(12)
 	var record_at := 16 + header_length + 4
-	var object := var_to_bytes_with_objects(Node.new())
+	var node := Node.new()
+	var object := var_to_bytes_with_objects(node)
+	node.free()
 	var broken := payload.slice(0, record_at)
 	var length := PackedByteArray()
 	length.resize(4)

@@ -96,6 +96,7 @@ func test_errors_logged_during_a_frame_land_in_that_frame() -> void:
 
 
 func test_saving_writes_a_file_that_loads_back() -> void:
+	await step_physics(1)  # one frame standing still first: the recording starts Idling
 	hold(&"move_forward")
 	await step_physics(20)
 	var recorded := recorder.replay.frame_count()

@@ -23,6 +23,10 @@ var captures := 0
 func before_each() -> void:
 	super()
 	captures = 0
+	left_ankle_y = NAN
+	right_ankle_y = NAN
+	captured_progress = NAN
+	captured_phase = true
 	level = add_scene(SCENE) as Node3D
 	walker = level.get_node("%Walker") as Walker
 	model = level.get_node("%Mannequin") as UltraPlayerModel

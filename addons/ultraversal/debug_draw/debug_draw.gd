@@ -176,10 +176,14 @@ static func drawer() -> UltraDebugDrawer:
 ## Drops every item and frees the drawing node.
 static func clear() -> void:
 	if is_instance_valid(_drawer):
-		_drawer.queue_free()
-		var parent := _drawer.get_parent()
-		if parent != null:
-			parent.remove_child(_drawer)
+		if _drawer.is_inside_tree():
+			# Hidden at once and deleted at the end of the frame, in the tree until then (a node
+			# taken out of the tree before its deletion would be an orphan meanwhile).
+			_drawer.visible = false
+			_drawer.set_process(false)
+			_drawer.queue_free()
+		else:
+			_drawer.free()  # not attached yet: _attach will find nothing
 	_drawer = null
 
 
@@ -210,5 +214,14 @@ static func _push(item: UltraDebugDrawer.Item) -> void:
 			return
 		_drawer = UltraDebugDrawer.new()
 		_drawer.name = "UltraDebugDrawer"
-		tree.root.add_child.call_deferred(_drawer)
+		# Deferred: the root may be busy adding children right now.
+		_attach.call_deferred(_drawer.get_instance_id())
 	_drawer.add(item)
+
+
+# Adds the drawer made under [param drawer_id] to the root, unless it was cleared meanwhile.
+static func _attach(drawer_id: int) -> void:
+	var tree := Engine.get_main_loop() as SceneTree
+	if tree != null and is_instance_valid(_drawer) and _drawer.get_instance_id() == drawer_id:
+		if not _drawer.is_inside_tree():
+			tree.root.add_child(_drawer)
