@@ -26,11 +26,11 @@ The environment variable ULTRAVERSAL_TEST_RUNNER sets --runner's default.
 from __future__ import annotations
 
 import argparse
-import io
 import os
 import re
 import subprocess
 import sys
+import threading
 import urllib.request
 import xml.etree.ElementTree as ET
 import zipfile
@@ -39,7 +39,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 GUT_VERSION = "9.6.0"
 GUT_URL = f"https://github.com/bitwes/Gut/archive/refs/tags/v{GUT_VERSION}.zip"
-GUT_TIMEOUT = 8.0
+GUT_TIMEOUT = 6.0
+GUT_DEADLINE = 8.0
 GD_TOOLS_VERSION = "0.9.0"
 FRAMEWORK = ROOT / "tests" / "framework"
 SELECTED = FRAMEWORK / "selected" / "ultra_test_base.gd"
@@ -68,32 +69,45 @@ def gut_version() -> str | None:
     return match.group(1) if match else "unknown"
 
 
+def _fetch(url: str, into: Path, failures: list[str]) -> None:
+    try:
+        with urllib.request.urlopen(url, timeout=GUT_TIMEOUT) as response:
+            data = response.read()
+        into.parent.mkdir(parents=True, exist_ok=True)
+        partial = into.with_suffix(".part")
+        partial.write_bytes(data)
+        partial.replace(into)
+    except Exception as error:  # noqa: BLE001 - any failure means "use the fallback"
+        failures.append(str(getattr(error, "reason", error)))
+
+
 def download_gut() -> str | None:
     """Fetches GUT's release into .cache/ and addons/gut; returns why not, or None."""
-    cache = ROOT / ".cache" / "gut"
-    archive = cache / f"Gut-{GUT_VERSION}.zip"
+    archive = ROOT / ".cache" / "gut" / f"Gut-{GUT_VERSION}.zip"
+    failed = f"no addons/gut, downloading {GUT_VERSION} failed"
+    if not archive.is_file():
+        # In a thread with a deadline: urlopen's timeout does not bound the name look-up.
+        failures: list[str] = []
+        fetch = threading.Thread(target=_fetch, args=(GUT_URL, archive, failures), daemon=True)
+        fetch.start()
+        fetch.join(GUT_DEADLINE)
+        if fetch.is_alive():
+            return f"{failed}: no answer within {GUT_DEADLINE:.0f} s"
+        if failures:
+            return f"{failed}: {failures[0]}"
+    prefix = f"Gut-{GUT_VERSION}/addons/gut/"
+    target = ROOT / "addons" / "gut"
     try:
-        if not archive.is_file():
-            with urllib.request.urlopen(GUT_URL, timeout=GUT_TIMEOUT) as response:
-                data = response.read()
-            cache.mkdir(parents=True, exist_ok=True)
-            archive.write_bytes(data)
-        prefix = f"Gut-{GUT_VERSION}/addons/gut/"
-        target = ROOT / "addons" / "gut"
-        with zipfile.ZipFile(io.BytesIO(archive.read_bytes())) as zipped:
-            members = [m for m in zipped.namelist() if m.startswith(prefix)]
+        with zipfile.ZipFile(archive) as zipped:
+            members = [m for m in zipped.namelist() if m.startswith(prefix) and m[-1] != "/"]
             if not members:
-                return f"{archive.name} holds no addons/gut"
+                return f"{failed}: {archive.name} holds no addons/gut"
             for member in members:
-                relative = member[len(prefix):]
-                if not relative or member.endswith("/"):
-                    continue
-                path = target / relative
+                path = target / member[len(prefix):]
                 path.parent.mkdir(parents=True, exist_ok=True)
                 path.write_bytes(zipped.read(member))
-    except Exception as error:  # noqa: BLE001 - any failure means "use the fallback"
-        reason = getattr(error, "reason", error)
-        return f"no addons/gut, downloading {GUT_VERSION} failed: {reason}"
+    except (OSError, zipfile.BadZipFile) as error:
+        return f"{failed}: {archive.name}: {error}"
     return None
 
 
