@@ -53,6 +53,14 @@ def main() -> int:
         return 1
     names = "|".join(["GdToolsTest", "UltraTest", *map(re.escape, test_base_classes(root))])
     discovery._EXTENDS_RE = re.compile(rf"^\s*extends\s+(?:{names})(?:\s|$)", re.MULTILINE)
+    # Folders holding a .gdignore are not part of the project for Godot (the adapter of the runner
+    # not in use, tests/framework/runners/): not for the discovery either.
+    iter_files = discovery._iter_test_files
+    discovery._iter_test_files = lambda project, dirs: [
+        path
+        for path in iter_files(project, dirs)
+        if not any((folder / ".gdignore").is_file() for folder in path.parents)
+    ]
     return cli(["--project", str(root), "test", *sys.argv[1:]], standalone_mode=True)
 
 

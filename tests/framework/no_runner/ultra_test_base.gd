@@ -148,6 +148,17 @@ func assert_signal_emitted_with_parameters(
 	_no_runner()
 
 
+## GUT: waits [param frames] physics frames ([code]await wait_physics_frames(n)[/code]; UltraTest's
+## [code]step_physics[/code] returns after the frames' last node ran).
+func wait_physics_frames(_frames: Variant) -> void:
+	_no_runner()
+
+
+## GUT: waits [param time] seconds ([code]await wait_seconds(t)[/code]).
+func wait_seconds(_time: Variant) -> void:
+	_no_runner()
+
+
 ## GUT: passes the test explicitly.
 func pass_test(_text: Variant) -> void:
 	_no_runner()

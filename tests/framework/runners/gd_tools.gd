@@ -132,7 +132,8 @@ func assert_signal_emitted_with_parameters(
 ) -> void:
 	var target := object as Object
 	var emissions := _gd_tools_signal_emissions(target, str(signal_name))
-	var at := int(index) if int(index) >= 0 else emissions.size() - 1
+	var wanted: int = index
+	var at := wanted if wanted >= 0 else emissions.size() - 1
 	if at < 0 or at >= emissions.size():
 		assert_true(
 			false, "%s was emitted (emission %s of %d)" % [signal_name, index, emissions.size()]
