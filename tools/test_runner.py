@@ -187,8 +187,8 @@ def _reaches_ultra_test(path: Path, sources: dict[Path, str], classes: dict[str,
     return False
 
 
-def check() -> tuple[int, list[str]]:
-    """The number of tests both runners find, and the rules the suites break."""
+def check() -> tuple[set[tuple[str, str]], list[str]]:
+    """The tests both runners find (suite file stem, test name), and the rules the suites break."""
     sources = _suite_sources()
     classes = {}
     for path, source in sources.items():
@@ -198,7 +198,7 @@ def check() -> tuple[int, list[str]]:
     api = {m.group(2) for m in _FUNC.finditer((FALLBACK_DIR / "ultra_test_base.gd").read_text())}
     helpers = {m.group(2) for source in sources.values() for m in _FUNC.finditer(source)}
     problems: list[str] = []
-    count = 0
+    tests: set[tuple[str, str]] = set()
     for path, source in sources.items():
         name = path.relative_to(ROOT).as_posix()
         is_test = _reaches_ultra_test(path, sources, classes)
@@ -218,7 +218,7 @@ def check() -> tuple[int, list[str]]:
                 elif params:
                     problems.append(f"{where}: {func} takes parameters (the runners differ)")
                 else:
-                    count += 1
+                    tests.add((path.stem, func))
             if is_test and not indent and func in api and func not in _HOOKS:
                 problems.append(f"{where}: {func} redefines a runner method (use another name)")
         if is_test:
@@ -229,15 +229,18 @@ def check() -> tuple[int, list[str]]:
                         f"{name}:{line}: {call.group(1)} is not in the runner API both runners "
                         "share (tests/framework/no_runner/ultra_test_base.gd)"
                     )
-    return count, problems
+    return tests, problems
 
 
 # ---------------------------------------------------------------- running
 
 
-def _junit_cases(path: Path) -> int | None:
+def _junit_cases(path: Path) -> set[tuple[str, str]] | None:
+    """The (suite file stem, test name) of every test case in a JUnit report (GUT names a case's
+    class by the suite's path, gd-tools by its file stem)."""
     try:
-        return sum(1 for _ in ET.parse(path).getroot().iter("testcase"))
+        cases = ET.parse(path).getroot().iter("testcase")
+        return {(Path(c.get("classname", "")).stem, c.get("name", "")) for c in cases}
     except (OSError, ET.ParseError):
         return None
 
@@ -275,8 +278,8 @@ def main() -> int:
     args, extra = parser.parse_known_args()
 
     if args.command == "check":
-        count, problems = check()
-        print("\n".join(problems) if problems else f"{count} tests, fit for both runners")
+        tests, problems = check()
+        print("\n".join(problems) if problems else f"{len(tests)} tests, fit for both runners")
         return 1 if problems else 0
 
     version = gut_version()
@@ -287,7 +290,7 @@ def main() -> int:
         select(runner)
         return 0
 
-    count, problems = check()
+    tests, problems = check()
     if problems:
         print("\n".join(problems))
         return 1
@@ -314,9 +317,12 @@ def main() -> int:
         print(f"runner: gd-tools {GD_TOOLS_VERSION} (GUT not available: {why})")
         status = run_gd_tools(junit, extra)
     ran = _junit_cases(junit)
-    print(f"tests: {ran if ran is not None else 'no report'} run of {count} found")
-    if ran is not None and ran != count:
-        print("FAILED the runner ran another set of tests than the suites declare")
+    print(f"tests: {'no report' if ran is None else len(ran)} run of {len(tests)} found")
+    if ran is not None and ran != tests:
+        for suite, name in sorted(tests - ran):
+            print(f"FAILED {suite}.{name}: declared, not run")
+        for suite, name in sorted(ran - tests):
+            print(f"FAILED {suite}.{name}: run, not declared")
         status = status or 1
     return status
 
