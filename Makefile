@@ -19,8 +19,12 @@ GDFORMAT := $(VENV)/bin/gdformat
 GD_DIRS := addons/ultraversal scenes states drivers tests tutorials tools
 GD_FILES = $(shell find $(GD_DIRS) -name '*.gd' 2>/dev/null | sort)
 export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
+# The test runner: auto = GUT 9.6 when addons/gut holds it (else `make test` tries to download it
+# into .cache/), else gd-tools; RUNNER=gd-tools or RUNNER=gut to choose.
+RUNNER ?= auto
+RUNNER_BASE := tests/framework/selected/ultra_test_base.gd
 
-.PHONY: help setup godot test format format-check lint unit play-check play bench shots soak \
+.PHONY: FORCE help setup godot test format format-check lint unit play-check play bench shots soak \
 	replay-check editor editor-shot clean package package-check asset-library-branch
 
 help:
@@ -41,7 +45,12 @@ addons/gd-tools-test/gd_tools_test.gd: $(VENV)/.installed
 	@git checkout -- .gitignore gdlintrc gdformatrc 2>/dev/null || true
 	@touch $@
 
-.godot/.ultraversal-imported: addons/gd-tools-test/gd_tools_test.gd project.godot
+# UltraTest's parent, GUT's or gd-tools' (tools/test_runner.py); rewritten only when the choice
+# changes, which then re-imports.
+$(RUNNER_BASE): FORCE addons/gd-tools-test/gd_tools_test.gd
+	@$(PYTHON) tools/test_runner.py select --runner $(RUNNER)
+
+.godot/.ultraversal-imported: addons/gd-tools-test/gd_tools_test.gd project.godot $(RUNNER_BASE)
 	$(GODOT_SH) --headless --import >out-import.log 2>&1 || (cat out-import.log; rm -f out-import.log; exit 1)
 	@rm -f out-import.log
 	@mkdir -p .godot && touch $@
@@ -50,7 +59,8 @@ addons/gd-tools-test/gd_tools_test.gd: $(VENV)/.installed
 out/.gdignore:
 	@mkdir -p out && touch $@
 
-setup: out/.gdignore $(VENV)/.installed godot addons/gd-tools-test/gd_tools_test.gd .godot/.ultraversal-imported
+setup: out/.gdignore $(VENV)/.installed godot addons/gd-tools-test/gd_tools_test.gd $(RUNNER_BASE) \
+	.godot/.ultraversal-imported
 
 ## Checks -------------------------------------------------------------------
 format:
@@ -64,14 +74,15 @@ lint: $(VENV)/.installed
 
 unit: setup
 	@mkdir -p out
-	$(VENV)/bin/python tools/run_tests.py --parallel 2 --junit-xml out/junit.xml
+	$(VENV)/bin/python tools/test_runner.py run --runner $(RUNNER) --junit-xml out/junit.xml --parallel 2
 
 test: setup
 	@mkdir -p out; status=0; \
 	echo "== gdformat --check"; if $(GDFORMAT) --check $(GD_FILES); then fmt=1; else fmt=0; status=1; fi; \
 	echo "== gdlint"; if $(GDLINT) $(GD_FILES); then lnt=1; else lnt=0; status=1; fi; \
 	echo "== test suites (headless, fixed 60 Hz)"; rm -f out/junit.xml; \
-	$(VENV)/bin/python tools/run_tests.py --parallel 2 --junit-xml out/junit.xml || status=1; \
+	$(VENV)/bin/python tools/test_runner.py run --runner $(RUNNER) --junit-xml out/junit.xml \
+		--parallel 2 || status=1; \
 	echo "== the editor runs the game (headless editor, F6, debugger)"; \
 	if tools/editor_play_check.sh; then play=1; else play=0; status=1; fi; \
 	echo "== package check (both Asset Library downloads installed into new projects)"; \
@@ -160,4 +171,5 @@ asset-library-branch:
 	$(PYTHON) tools/package.py --branch asset-library
 
 clean:
-	rm -rf .godot .gd-tools out addons/gd-tools-test addons/gd-tools-coverage addons/gd-tools-editor
+	rm -rf .godot .gd-tools out addons/gd-tools-test addons/gd-tools-coverage addons/gd-tools-editor \
+		tests/framework/selected tests/framework/no_runner/.gdignore
