@@ -44,7 +44,7 @@ const STATIONS: Array[Dictionary] = [
 		"name": "Catch",
 		"spawn": "Ledge160",
 		"press": "walk at the 1.6 m wall and jump; try 2.2 m, 3.0 m (from the box) and 3.6 m",
-		"casts": "catch_ledge/wall rays, catch_ledge/top rays, catch_ledge/hands sphere",
+		"casts": "ledge/wall rays, ledge/top rays, ledge/hands_room sphere",
 		"rule":
 		(
 			"While Jumping or Falling towards a wall, a forward ray array at chest-to-head height"
@@ -68,9 +68,9 @@ const STATIONS: Array[Dictionary] = [
 	},
 	{
 		"name": "HangCling",
-		"spawn": "HangCling",
-		"press": "catch the ledge, then A / D: the left half is a wall, the right an overhang",
-		"casts": "the brace rays under the ledge at the feet",
+		"spawn": "Cling",
+		"press": "catch the ledge, then D: the left half is a wall, the right half an overhang",
+		"casts": "ledge/brace at the catch, then cling/feet/l + r every frame",
 		"rule":
 		(
 			"Rays under the ledge at the feet look for a wall to brace on: found → Clinging (feet"
@@ -82,7 +82,7 @@ const STATIONS: Array[Dictionary] = [
 		"name": "Shimmy",
 		"spawn": "Shimmy",
 		"press": "catch the ledge, hold D to the red pillar, A to the left end",
-		"casts": "shimmy rays ahead of the leading hand",
+		"casts": "shimmy/top, shimmy/hand_room, shimmy/body ahead of the leading hand",
 		"rule":
 		(
 			"Sideways input moves the hands along the edge; rays ahead of the leading hand look"
@@ -93,8 +93,8 @@ const STATIONS: Array[Dictionary] = [
 	{
 		"name": "ClimbUp",
 		"spawn": "Overhang",
-		"press": "catch the overhang, then W + Space: a muscle-up; clinging tops out",
-		"casts": "climb_up/room capsule on the top",
+		"press": "catch the overhang, then W + Space: a muscle-up (clinging, a top-out)",
+		"casts": "climb/room capsule on the top (climb/room_crouched if it overlaps)",
 		"rule":
 		(
 			"Forward + jump while hanging or clinging, if a capsule (standing, else crouched)"
@@ -106,7 +106,7 @@ const STATIONS: Array[Dictionary] = [
 		"name": "Refused",
 		"spawn": "LowCeiling",
 		"press": "catch the ledge under the red ceiling, then W + Space",
-		"casts": "climb_up/room capsule: red under the ceiling",
+		"casts": "climb/room and climb/room_crouched: both red under the ceiling",
 		"rule":
 		(
 			"0.8 m between the top and the ceiling: neither the standing nor the crouched"
@@ -118,7 +118,7 @@ const STATIONS: Array[Dictionary] = [
 		"name": "Drop",
 		"spawn": "Ledge220",
 		"press": "catch the 2.2 m ledge, then C: you drop and are not caught again at once",
-		"casts": "the catch casts are not made during the no-catch window",
+		"casts": "the ledge/* casts stop at the ledge let go of, for the window",
 		"rule":
 		(
 			"Crouch (or back + jump) lets go → Falling. For a short no-catch window the same"
@@ -129,7 +129,7 @@ const STATIONS: Array[Dictionary] = [
 		"name": "WallJump",
 		"spawn": "Shaft",
 		"press": "in the shaft face a wall, jump at it, Space again at each wall",
-		"casts": "wall_jump/wall ray in front, then the catch casts at the top",
+		"casts": "wall_jump/wall ray in front, then the ledge/* casts at the top",
 		"rule":
 		(
 			"Jump pressed with a wall close in front (or while Clinging) → WallJumping: pushed"
@@ -166,8 +166,8 @@ static func ensure_actions() -> void:
 	UltraInputActions.ensure_key_actions(keys)
 
 
-## Groups a cast id by what made it: [code]catch_ledge/top/2,0[/code] →
-## [code]catch_ledge/top[/code] (the index of a ray in its array is dropped).
+## Groups a cast id by what made it: [code]ledge/wall/2[/code] →
+## [code]ledge/wall[/code] (the index of a ray in its array is dropped).
 static func cast_group(id: String) -> String:
 	var last := id.get_file()
 	if id.contains("/") and not last.is_empty() and last[0] >= "0" and last[0] <= "9":
@@ -242,7 +242,7 @@ func describe() -> String:
 	return "\n".join(lines)
 
 
-## [param records] by group: [code]catch_ledge/top 2/5[/code] (succeeded / made), coloured
+## [param records] by group: [code]ledge/wall 2/3[/code] (succeeded / made), coloured
 ## green when all succeeded, red when none did.
 static func summarize(records: Array[UltraCastRecord]) -> String:
 	var made: Dictionary[String, int] = {}
