@@ -156,3 +156,137 @@ func _hands_height() -> float:
 		var bone := skeleton.find_bone(bone_name)
 		total += (skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin).y
 	return total * 0.5
+
+
+func test_the_hard_catch_station_swings_before_it_hangs() -> void:
+	await _go_to(1)
+	assert_gt(player.global_position.y, 5.0, "on the tower")
+	hold(&"move_forward")
+	var caught := await step_until(_on_ledge, 200)
+	release_all()
+	assert_true(caught, "caught the wall below: %s" % [states])
+	assert_true(
+		states.has("CatchingLedge") and states.has("HangingRecovering"),
+		"a hard catch recovers: %s" % [states]
+	)
+	assert_lt(
+		states.find("CatchingLedge"), states.find("HangingRecovering"), "catch, then the swing"
+	)
+	assert_almost_eq(_hands_height(), Section.HARD_CATCH_HEIGHT, 0.25, "hands on the top")
+	assert_no_engine_errors()
+
+
+func test_clinging_turns_into_hanging_over_the_overhang_and_back() -> void:
+	await _go_to(2)
+	var caught := await _jump_and_catch(40)
+	assert_true(caught, "caught the ledge: %s" % [states])
+	assert_eq(_state(), "Clinging", "a wall under the feet: %s" % [states])
+	hold(&"move_right")
+	var hanging := await _until_state("Hanging", 240)
+	assert_true(hanging, "shimmied over the overhang: %s" % [states])
+	release_all()
+	hold(&"move_left")
+	var clinging := await _until_state("Clinging", 240)
+	release_all()
+	assert_true(clinging, "and back onto the wall: %s" % [states])
+	var groups := _groups(player.get_last_frame_casts())
+	assert_has(groups, "cling/feet", "the feet rays look for the wall")
+	assert_no_engine_errors()
+
+
+func test_the_shimmy_stops_at_the_pillar_and_at_the_end() -> void:
+	await _go_to(3)
+	var caught := await _jump_and_catch(40)
+	assert_true(caught, "caught the ledge: %s" % [states])
+	var start_x := player.global_position.x
+	hold(&"move_right")
+	await step_physics(300)
+	release_all()
+	var pillar_x := tutorial.spawn_point(3).x + 1.0 + Section.SHIMMY_LENGTH * 0.5 - 1.0
+	var right_x := player.global_position.x
+	assert_gt(right_x, start_x + 1.0, "moved right along the edge")
+	assert_lt(right_x, pillar_x - 0.25, "stopped before the pillar (%.2f)" % right_x)
+	assert_true(_on_ledge(), "still on the ledge: %s" % [states])
+	assert_almost_eq(_hands_height(), Section.SHIMMY_HEIGHT, 0.25, "hands on the edge")
+	hold(&"move_left")
+	await step_physics(600)
+	release_all()
+	var left_end := tutorial.spawn_point(3).x + 1.0 - Section.SHIMMY_LENGTH * 0.5
+	assert_gt(player.global_position.x, left_end, "stopped at the left end")
+	assert_lt(player.global_position.x, left_end + 0.8, "near the left end")
+	assert_true(_on_ledge(), "still on the ledge: %s" % [states])
+	assert_no_engine_errors()
+
+
+func test_the_climb_station_muscles_up_onto_the_overhang() -> void:
+	await _go_to(4)
+	var caught := await _jump_and_catch(40)
+	assert_true(caught, "caught the overhang: %s" % [states])
+	assert_eq(_state(), "Hanging", "nothing to brace on: %s" % [states])
+	hold(&"move_forward")
+	hold(&"jump")
+	var climbing := await _until_state("ClimbingUpMuscleUp", 10)
+	release(&"jump")
+	assert_true(climbing, "a muscle-up: %s" % [states])
+	var done := await step_until(func() -> bool: return not _state().begins_with("Climbing"), 120)
+	release_all()
+	assert_true(done, "the climb ends: %s" % [states])
+	assert_almost_eq(player.global_position.y, Section.OVERHANG_HEIGHT, 0.1, "on the top")
+	assert_lt(player.global_position.z, tutorial.spawn_point(4).z - 3.0, "beyond the edge")
+	assert_no_engine_errors()
+
+
+func test_the_climb_is_refused_under_the_low_ceiling() -> void:
+	await _go_to(5)
+	var caught := await _jump_and_catch(40)
+	assert_true(caught, "caught the ledge: %s" % [states])
+	hold(&"move_forward")
+	hold(&"jump")
+	await step_physics(1)
+	var groups: Array[String] = []
+	var failed: Array[String] = []
+	for record in player.get_last_frame_casts():
+		groups.append(Tutorial.cast_group(record.id))
+		if not record.success:
+			failed.append(record.id)
+	release(&"jump")
+	await step_physics(30)
+	release_all()
+	assert_has(failed, "climb/room", "the standing room is refused: %s" % [groups])
+	assert_has(failed, "climb/room_crouched", "and the crouched room")
+	assert_false(states.has("ClimbingUpTopOut"), "no climb: %s" % [states])
+	assert_false(states.has("ClimbingUpMuscleUp"), "no climb: %s" % [states])
+	assert_true(_on_ledge(), "still on the ledge: %s" % [states])
+	assert_no_engine_errors()
+
+
+func test_a_drop_falls_and_is_not_caught_again_at_once() -> void:
+	await _go_to(6)
+	var caught := await _jump_and_catch(40)
+	assert_true(caught, "caught the ledge: %s" % [states])
+	states.clear()
+	hold(&"crouch")
+	await step_physics(2)
+	release_all()
+	assert_has(states, "Falling", "let go")
+	hold(&"move_forward")
+	await step_physics(20)
+	release_all()
+	assert_false(states.has("CatchingLedge"), "not caught again at once: %s" % [states])
+	assert_no_engine_errors()
+
+
+func test_the_shaft_is_wall_jumped_to_its_top() -> void:
+	await _go_to(7)
+	for step: Dictionary in Tutorial.shaft_steps():
+		var actions: Array = step.get("hold", [])
+		release_all()
+		for action: Variant in actions:
+			hold(StringName(str(action)))
+		await step_physics(step.get("frames", step.get("wait", 1)) as int)
+	release_all()
+	await step_physics(60)
+	assert_gt(states.count("WallJumping"), 1, "wall to wall: %s" % [states])
+	assert_has(states, "CatchingLedge", "caught the top: %s" % [states])
+	assert_almost_eq(player.global_position.y, Section.SHAFT_DEPTH, 0.1, "out on the top")
+	assert_no_engine_errors()
