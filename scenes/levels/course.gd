@@ -196,9 +196,21 @@ func parkour_run_steps() -> Array[Dictionary]:
 		{"hold": ["move_forward", "crouch"], "frames": 60},
 		{"shot": "crawling", "picture": IMAGES + "crawling.jpg"},
 		{"hold": ["move_forward", "crouch"], "frames": 340},
-		{"hold": ["move_forward"], "frames": 90},
 	]
+	steps.append_array(climbing_run_steps())
 	return steps
+
+
+## The parkour line's last part, through the climbing section from the vent's exit (steps of
+## [code]tools/tour.gd[/code]): cling to the 1.6 m wall and top out, hang from the overhang and
+## muscle up, wall-jump up the shaft, catch its top and climb out onto the finish.
+func climbing_run_steps() -> Array[Dictionary]:
+	const IMAGES := "res://scenes/levels/images/"
+	return [
+		{"wait": 30},
+		{"hold": ["look_left"], "frames": 31},
+		{"hold": ["move_forward"], "frames": 150},
+	]
 
 
 func _show_time() -> void:

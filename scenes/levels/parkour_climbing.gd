@@ -23,7 +23,7 @@ const LEDGE_HEIGHTS: Array[float] = [1.6, 2.2, 3.0]
 ## The box in front of the 3 m wall: its top, metres.
 const BOX_HEIGHT := 0.8
 ## A top no jump reaches, metres.
-const OUT_OF_REACH_HEIGHT := 3.6
+const OUT_OF_REACH_HEIGHT := 4.0
 ## The overhangs' tops and the thickness of their lips, metres (the wall under a lip is set
 ## back by [constant OVERHANG_DEPTH], beyond the feet's reach).
 const OVERHANG_HEIGHT := 2.6
@@ -39,7 +39,7 @@ const CEILING_LEDGE_HEIGHT := 1.8
 const CEILING_ROOM := 0.8
 ## The hard catch: the tower fallen from, the gap to the wall and the wall's top, metres.
 const TOWER_HEIGHT := 6.0
-const TOWER_GAP := 1.2
+const TOWER_GAP := 3.1
 const HARD_CATCH_HEIGHT := 3.2
 ## The wall-jump shaft: how deep, how far apart its walls' inner faces are and how long they
 ## are, metres.

@@ -1,7 +1,7 @@
 extends UltraTest
 ## Tutorial 10 played headless at 60 Hz: keys 1–8 teleport to the stations, and each station's
 ## move happens with scripted input: catches at 1.6, 2.2 and 3.0 m (from the box) and none at
-## 3.6 m, a hard catch that swings, clinging that turns into hanging over the overhang, a shimmy
+## 4.0 m, a hard catch that swings, clinging that turns into hanging over the overhang, a shimmy
 ## stopped by the pillar, a muscle-up onto the top, a climb refused under the ceiling, a drop
 ## not re-caught at once, and wall jumps up the shaft to its top.
 
@@ -9,11 +9,16 @@ const SCENE := "res://tutorials/10_ledges_and_walls/ledges_tutorial.tscn"
 const Tutorial := preload("res://tutorials/10_ledges_and_walls/ledges_tutorial.gd")
 const Section := preload("res://scenes/levels/parkour_climbing.gd")
 
+## How close to a wall's face the body walks before it jumps at it, metres.
+const WALL_NEAR := 0.8
+
 var tutorial: Tutorial
 var player: ParkourPlayer
 var section: Node3D
 ## Every state the player entered since the last teleport, in order.
 var states: Array[String] = []
+## The wrists' global positions at the last skeleton update (after the IK): left, right.
+var hands: Array[Vector3] = [Vector3.ZERO, Vector3.ZERO]
 
 
 func before_each() -> void:
@@ -23,6 +28,7 @@ func before_each() -> void:
 	tutorial = add_scene(SCENE) as Tutorial
 	player = tutorial.get_node("%Player") as ParkourPlayer
 	section = tutorial.get_node("%ClimbingSection") as Node3D
+	player.player_model.skeleton.skeleton_updated.connect(_capture_hands)
 	await step_physics(5)
 
 
@@ -65,17 +71,39 @@ func _on_ledge() -> bool:
 	return _state() == "Hanging" or _state() == "Clinging"
 
 
-## Walks at the wall in front, jumps [param run_up] frames in and holds forward until the player
-## hangs or clings (at most [param max_frames]); whether it did.
-func _jump_and_catch(run_up: int, max_frames: int = 90) -> bool:
+## Walks up to the wall in front (its face [constant WALL_NEAR] ahead at most [param max_frames]
+## frames), jumps and holds forward until the player is in CatchingLedge; whether it is.
+func _jump_at_wall(max_frames: int = 150) -> bool:
 	hold(&"move_forward")
-	await step_physics(run_up)
-	hold(&"jump")
-	await step_physics(1)
-	release(&"jump")
-	var caught := await step_until(_on_ledge, max_frames)
+	var near := await step_until(_wall_near, max_frames)
+	if not near:
+		release_all()
+		return false
+	await tap(&"jump")
+	hold(&"move_forward")
+	return await _until_state("CatchingLedge", 40)
+
+
+## Walks up to the wall, jumps and holds forward until the player hangs or clings; whether it
+## does.
+func _jump_and_catch(max_frames: int = 150) -> bool:
+	var catching := await _jump_at_wall(max_frames)
+	var caught := catching and await step_until(_on_ledge, 60)
 	release_all()
 	return caught
+
+
+## Whether a wall is within [constant WALL_NEAR] in front of the body (a ray at the waist or
+## one at the head: an overhang's lip is above the first).
+func _wall_near() -> bool:
+	for height: float in [1.0, 1.8]:
+		var from := player.global_position + Vector3.UP * height
+		var query := PhysicsRayQueryParameters3D.create(
+			from, from + player.direction_vector * WALL_NEAR, 1
+		)
+		if not player.get_world_3d().direct_space_state.intersect_ray(query).is_empty():
+			return true
+	return false
 
 
 func _on_switched(entity: Node, switch: UltraStateSwitch) -> void:
@@ -119,43 +147,56 @@ func test_number_keys_teleport_to_each_station() -> void:
 func test_the_catch_station_catches_all_three_heights_and_draws_its_casts() -> void:
 	for feature: String in ["Ledge160", "Ledge220", "Ledge300"]:
 		await _place(feature)
-		var run_up := 58 if feature == "Ledge300" else 40
 		if feature == "Ledge300":
-			# Onto the box first, then a jump at the wall from its top.
+			# Onto the box first (a vault: it is waist-high), stand up, then jump at the wall.
 			hold(&"move_forward")
 			await step_physics(30)
 			await tap(&"jump")
-			hold(&"move_forward")
-			await step_physics(run_up)
-			run_up = 1
-		var caught := await _jump_and_catch(run_up)
-		assert_true(caught, "%s caught: %s" % [feature, states])
-		assert_has(states, "CatchingLedge", feature)
-		var top := Section.ledge_height(feature)
-		assert_almost_eq(
-			_hands_height(), top, 0.25, "%s: the hands are at the top (%.2f)" % [feature, top]
-		)
+			var on_box := await step_until(func() -> bool: return _state() == "Crouching", 90)
+			release_all()
+			assert_true(on_box, "onto the box: %s" % [states])
+			var standing := await _until_state("Default", 90)
+			assert_true(standing, "stands up on the box: %s" % [states])
+		var catching := await _jump_at_wall()
+		assert_true(catching, "%s caught: %s" % [feature, states])
 		var groups := _groups(tutorial.decision_casts)
+		assert_has(groups, "ledge/wall", "%s: the wall rays decided it" % feature)
+		assert_has(groups, "ledge/hands_room", "%s: and the room for the hands" % feature)
 		assert_gt(UltraDebugDraw.item_count(), 0, "the casts are drawn")
-		assert_true(groups.size() > 0, "%s: the deciding frame's casts are kept" % feature)
+		var on_ledge := await step_until(_on_ledge, 60)
+		release_all()
+		assert_true(on_ledge, "%s: hangs or clings: %s" % [feature, states])
+		await step_physics(10)
+		_assert_on_edge(Section.ledge_height(feature), feature)
 	assert_no_engine_errors()
 
 
 func test_a_top_out_of_reach_is_not_caught() -> void:
 	await _place("OutOfReach")
-	var caught := await _jump_and_catch(40, 80)
-	assert_false(caught, "3.6 m is out of reach: %s" % [states])
+	var caught := await _jump_and_catch()
+	assert_false(caught, "4.0 m is out of reach: %s" % [states])
 	assert_false(states.has("CatchingLedge"), "no catch: %s" % [states])
 	assert_no_engine_errors()
 
 
-func _hands_height() -> float:
+## The shared ledge resource of the player (what the catch found).
+func _ledge() -> ParkourLedgeData:
+	return (player.get_node("Abilities/CatchLedge") as ParkourCatchLedge).ledge_data
+
+
+## Asserts the catch found a top at [param top] and the wrists are on its edge points.
+func _assert_on_edge(top: float, message: String) -> void:
+	var data := _ledge()
+	assert_almost_eq(data.top_height, top, 0.02, "%s: the top's height" % message)
+	assert_lt(hands[0].distance_to(data.left_hand_point), 0.03, "%s: left hand on it" % message)
+	assert_lt(hands[1].distance_to(data.right_hand_point), 0.03, "%s: right hand on it" % message)
+
+
+func _capture_hands() -> void:
 	var skeleton := player.player_model.skeleton
-	var total := 0.0
-	for bone_name: String in ["Hand.L", "Hand.R"]:
-		var bone := skeleton.find_bone(bone_name)
-		total += (skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin).y
-	return total * 0.5
+	for i in 2:
+		var bone := skeleton.find_bone("Hand.L" if i == 0 else "Hand.R")
+		hands[i] = skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin
 
 
 func test_the_hard_catch_station_swings_before_it_hangs() -> void:
@@ -172,13 +213,13 @@ func test_the_hard_catch_station_swings_before_it_hangs() -> void:
 	assert_lt(
 		states.find("CatchingLedge"), states.find("HangingRecovering"), "catch, then the swing"
 	)
-	assert_almost_eq(_hands_height(), Section.HARD_CATCH_HEIGHT, 0.25, "hands on the top")
+	_assert_on_edge(Section.HARD_CATCH_HEIGHT, "the hard catch")
 	assert_no_engine_errors()
 
 
 func test_clinging_turns_into_hanging_over_the_overhang_and_back() -> void:
 	await _go_to(2)
-	var caught := await _jump_and_catch(40)
+	var caught := await _jump_and_catch()
 	assert_true(caught, "caught the ledge: %s" % [states])
 	assert_eq(_state(), "Clinging", "a wall under the feet: %s" % [states])
 	hold(&"move_right")
@@ -190,13 +231,13 @@ func test_clinging_turns_into_hanging_over_the_overhang_and_back() -> void:
 	release_all()
 	assert_true(clinging, "and back onto the wall: %s" % [states])
 	var groups := _groups(player.get_last_frame_casts())
-	assert_has(groups, "cling/feet", "the feet rays look for the wall")
+	assert_has(groups, "cling/feet/l", "the feet rays look for the wall")
 	assert_no_engine_errors()
 
 
 func test_the_shimmy_stops_at_the_pillar_and_at_the_end() -> void:
 	await _go_to(3)
-	var caught := await _jump_and_catch(40)
+	var caught := await _jump_and_catch()
 	assert_true(caught, "caught the ledge: %s" % [states])
 	var start_x := player.global_position.x
 	hold(&"move_right")
@@ -207,7 +248,7 @@ func test_the_shimmy_stops_at_the_pillar_and_at_the_end() -> void:
 	assert_gt(right_x, start_x + 1.0, "moved right along the edge")
 	assert_lt(right_x, pillar_x - 0.25, "stopped before the pillar (%.2f)" % right_x)
 	assert_true(_on_ledge(), "still on the ledge: %s" % [states])
-	assert_almost_eq(_hands_height(), Section.SHIMMY_HEIGHT, 0.25, "hands on the edge")
+	_assert_on_edge(Section.SHIMMY_HEIGHT, "at the pillar")
 	hold(&"move_left")
 	await step_physics(600)
 	release_all()
@@ -220,7 +261,7 @@ func test_the_shimmy_stops_at_the_pillar_and_at_the_end() -> void:
 
 func test_the_climb_station_muscles_up_onto_the_overhang() -> void:
 	await _go_to(4)
-	var caught := await _jump_and_catch(40)
+	var caught := await _jump_and_catch()
 	assert_true(caught, "caught the overhang: %s" % [states])
 	assert_eq(_state(), "Hanging", "nothing to brace on: %s" % [states])
 	hold(&"move_forward")
@@ -238,7 +279,7 @@ func test_the_climb_station_muscles_up_onto_the_overhang() -> void:
 
 func test_the_climb_is_refused_under_the_low_ceiling() -> void:
 	await _go_to(5)
-	var caught := await _jump_and_catch(40)
+	var caught := await _jump_and_catch()
 	assert_true(caught, "caught the ledge: %s" % [states])
 	hold(&"move_forward")
 	hold(&"jump")
@@ -262,7 +303,7 @@ func test_the_climb_is_refused_under_the_low_ceiling() -> void:
 
 func test_a_drop_falls_and_is_not_caught_again_at_once() -> void:
 	await _go_to(6)
-	var caught := await _jump_and_catch(40)
+	var caught := await _jump_and_catch()
 	assert_true(caught, "caught the ledge: %s" % [states])
 	states.clear()
 	hold(&"crouch")

@@ -43,14 +43,14 @@ const STATIONS: Array[Dictionary] = [
 	{
 		"name": "Catch",
 		"spawn": "Ledge160",
-		"press": "walk at the 1.6 m wall and jump; try 2.2 m, 3.0 m (from the box) and 3.6 m",
+		"press": "walk up to the 1.6 m wall and jump; try 2.2 m, 3.0 m (from the box), 4.0 m",
 		"casts": "ledge/wall rays, ledge/top rays, ledge/hands_room sphere",
 		"rule":
 		(
 			"While Jumping or Falling towards a wall, a forward ray array at chest-to-head height"
 			+ " finds a near-vertical wall; rays down just beyond its face find the top within"
 			+ " the hands' reach (about 1.3–2.3 m above the feet, not steeper than the limit); a"
-			+ " sphere proves room for the hands. All green → CatchingLedge. 3.6 m is out of reach"
+			+ " sphere proves room for the hands. All green → CatchingLedge. 4.0 m is out of reach"
 			+ " from the ground: the top rays miss."
 		),
 	},
@@ -329,4 +329,27 @@ func tour_steps() -> Array[Dictionary]:
 	return [
 		{"wait": 20},
 		{"shot": "stations", "picture": IMAGES + "stations.jpg"},
+	]
+
+
+## The scripted input that climbs the shaft from its station's spawn: into the shaft, turn to
+## face its right wall, jump at it and wall-jump from wall to wall until the top is caught, then
+## climb out (the tour and the tutorial's test play the same steps).
+static func shaft_steps() -> Array[Dictionary]:
+	return [
+		{"hold": ["move_forward"], "frames": 160},
+		{"hold": ["look_right"], "frames": 31},
+		{"wait": 15},
+		# A jump at the right wall, then Space at it: pushed off towards the left wall.
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 10},
+		{"hold": ["jump"], "frames": 1},
+		# Up the left wall until the push's rise is over, then Space at it: back to the right
+		# wall, whose top comes into reach on the way up and is caught (fast: it swings first).
+		{"wait": 40},
+		{"hold": ["jump"], "frames": 1},
+		{"wait": 75},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 10},
+		{"wait": 60},
 	]
