@@ -209,7 +209,16 @@ func climbing_run_steps() -> Array[Dictionary]:
 	return [
 		{"wait": 30},
 		{"hold": ["look_left"], "frames": 31},
-		{"hold": ["move_forward"], "frames": 150},
+		{"wait": 15},
+		{"hold": ["move_forward"], "frames": 185},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 30},
+		{"wait": 30},
+		{"hold": ["move_forward"], "frames": 10},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"wait": 50},
+		{"hold": ["move_forward"], "frames": 120},
+		{"wait": 30},
 	]
 
 
