@@ -23,6 +23,8 @@ enum RunPhase { IDLE, READY, RUNNING, FINISHED }
 const RUN_START := "RunStart"
 ## The action that puts the player back on the start marker (registered by the course: R).
 const RESTART_RUN := &"restart_run"
+## The climbing section's script (its shaft's scripted climb is the run's last part).
+const CLIMBING := preload("res://scenes/levels/parkour_climbing.gd")
 
 ## The course's spawn point the player starts at (see the course's Spawns node), or
 ## [constant RUN_START].
@@ -206,20 +208,26 @@ func parkour_run_steps() -> Array[Dictionary]:
 ## muscle up, wall-jump up the shaft, catch its top and climb out onto the finish.
 func climbing_run_steps() -> Array[Dictionary]:
 	const IMAGES := "res://scenes/levels/images/"
-	return [
+	var steps: Array[Dictionary] = [
 		{"wait": 30},
 		{"hold": ["look_left"], "frames": 31},
 		{"wait": 15},
 		{"hold": ["move_forward"], "frames": 185},
 		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"hold": ["move_forward"], "frames": 30},
-		{"wait": 30},
-		{"hold": ["move_forward"], "frames": 10},
+		{"hold": ["move_forward"], "frames": 14},
+		{"wait": 40},
+		{"hold": ["move_forward"], "frames": 60},
+		{"hold": ["move_forward"], "frames": 132},
 		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"wait": 50},
-		{"hold": ["move_forward"], "frames": 120},
+		{"hold": ["move_forward"], "frames": 14},
+		{"wait": 40},
+		{"hold": ["move_forward"], "frames": 90},
+		{"hold": ["move_forward"], "frames": 150},
 		{"wait": 30},
+		{"hold": ["move_forward"], "frames": 85},
 	]
+	steps.append_array(CLIMBING.shaft_climb_steps())
+	return steps
 
 
 func _show_time() -> void:

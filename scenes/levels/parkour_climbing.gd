@@ -105,6 +105,26 @@ static func ledge_height(feature: String) -> float:
 	return 0.0
 
 
+## The scripted input that climbs the wall-jump shaft from its middle, facing into it (steps of
+## [code]tools/tour.gd[/code]; the course's run and tutorial 10 play them): turn to face the
+## right wall, jump at it and press jump at it, up the left wall, jump off it back to the right
+## wall, whose top comes into reach on the way up and is caught (fast: it swings first), then
+## W held climbs out onto it.
+static func shaft_climb_steps() -> Array[Dictionary]:
+	return [
+		{"hold": ["look_right"], "frames": 31},
+		{"wait": 15},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 10},
+		{"hold": ["jump"], "frames": 1},
+		{"wait": 40},
+		{"hold": ["jump"], "frames": 1},
+		{"wait": 75},
+		{"hold": ["move_forward"], "frames": 40},
+		{"wait": 50},
+	]
+
+
 ## A solid block whose face is at [param face] (its middle, on the floor) and whose top is
 ## [param height] high, [param width] wide and [param depth] deep behind the face.
 func _block(

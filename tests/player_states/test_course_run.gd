@@ -1,12 +1,15 @@
 extends PlayerStatesTest
 ## The course's whole parkour line, run with its scripted input from the start marker: a roll off
-## the tower, two vaults, a slide under the bar, slides down the ice and the concrete ramp and a
-## crawl through the vent reach the finish trigger within [constant TIME_LIMIT] seconds of run
-## time, with no engine error and no NaN in the body or the channels on any frame.
+## the tower, two vaults, a slide under the bar, slides down the ice and the concrete ramp, a
+## crawl through the vent, then the climbing section — cling to the 1.6 m wall and top out, hang
+## from the overhang and muscle up, wall-jump up the shaft and climb out — reach the finish
+## trigger on the shaft's top within [constant TIME_LIMIT] seconds of run time, with no engine
+## error and no NaN in the body or the channels on any frame.
 
 const COURSE := "res://scenes/levels/course.tscn"
-## The run time the scripted run must beat, seconds (it takes about 36 s).
-const TIME_LIMIT := 45.0
+## The run time the scripted run must beat, seconds (it takes about 55 s: 36 s to the vent's
+## exit, 19 s through the climbing section).
+const TIME_LIMIT := 65.0
 
 var _finished_in := -1.0
 var _frame := 0
@@ -32,6 +35,13 @@ func test_the_scripted_run_reaches_the_finish_in_time_through_every_move() -> vo
 	assert_true(went_through(["Vaulting", "Falling"]), "over the wall: %s" % [states])
 	assert_eq(states.count("Sliding"), 3, "three slides (bar, ice, concrete): %s" % [states])
 	assert_true(went_through(["Crawling", "Moving"]), "crawled out of the vent: %s" % [states])
+	var clung := ["CatchingLedge", "Clinging", "ClimbingUpTopOut"] as Array[String]
+	assert_true(went_through(clung), "clung to the 1.6 m wall, topped out: %s" % [states])
+	var hung := ["CatchingLedge", "Hanging", "ClimbingUpMuscleUp"] as Array[String]
+	assert_true(went_through(hung), "hung from the overhang, muscled up: %s" % [states])
+	var shaft := ["WallJumping", "Falling", "WallJumping", "CatchingLedge"] as Array[String]
+	assert_true(went_through(shaft), "wall to wall up the shaft: %s" % [states])
+	assert_gt(player.global_position.y, 5.9, "out on the shaft's top")
 	assert_gt(_finished_in, 0.0, "reached the finish (at %s)" % player.global_position)
 	assert_lt(
 		_finished_in, TIME_LIMIT, "run time %.1f s within %.0f s" % [_finished_in, TIME_LIMIT]

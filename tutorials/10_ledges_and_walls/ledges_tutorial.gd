@@ -139,6 +139,7 @@ const STATIONS: Array[Dictionary] = [
 		),
 	},
 ]
+const Section := preload("res://scenes/levels/parkour_climbing.gd")
 const HELP := """[b]Tutorial 10 — ledges and walls[/b]   1–8: go to a station   V: first/third view
 WASD move · Space jump (at a wall: catch) · mouse (click) look
 On a ledge: A/D shimmy · W + Space climb · Space wall-jump (clinging) · C drop
@@ -332,24 +333,10 @@ func tour_steps() -> Array[Dictionary]:
 	]
 
 
-## The scripted input that climbs the shaft from its station's spawn: into the shaft, turn to
-## face its right wall, jump at it and wall-jump from wall to wall until the top is caught, then
-## climb out (the tour and the tutorial's test play the same steps).
+## The scripted input that climbs the shaft from its station's spawn: into the middle of the
+## shaft, then the section's [code]shaft_climb_steps()[/code] (wall to wall, catch the top,
+## climb out). The tour and the tutorial's test play the same steps.
 static func shaft_steps() -> Array[Dictionary]:
-	return [
-		{"hold": ["move_forward"], "frames": 160},
-		{"hold": ["look_right"], "frames": 31},
-		{"wait": 15},
-		# A jump at the right wall, then Space at it: pushed off towards the left wall.
-		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"hold": ["move_forward"], "frames": 10},
-		{"hold": ["jump"], "frames": 1},
-		# Up the left wall until the push's rise is over, then Space at it: back to the right
-		# wall, whose top comes into reach on the way up and is caught (fast: it swings first).
-		{"wait": 40},
-		{"hold": ["jump"], "frames": 1},
-		{"wait": 75},
-		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"hold": ["move_forward"], "frames": 10},
-		{"wait": 60},
-	]
+	var steps: Array[Dictionary] = [{"hold": ["move_forward"], "frames": 160}]
+	steps.append_array(Section.shaft_climb_steps())
+	return steps
