@@ -209,24 +209,37 @@ func parkour_run_steps() -> Array[Dictionary]:
 func climbing_run_steps() -> Array[Dictionary]:
 	const IMAGES := "res://scenes/levels/images/"
 	var steps: Array[Dictionary] = [
+		# Stand up out of the vent, turn to the climbing section, walk up to the 1.6 m wall.
 		{"wait": 30},
 		{"hold": ["look_left"], "frames": 31},
 		{"wait": 15},
 		{"hold": ["move_forward"], "frames": 185},
 		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"hold": ["move_forward"], "frames": 14},
-		{"wait": 40},
-		{"hold": ["move_forward"], "frames": 60},
+		{"hold": ["move_forward"], "frames": 6},
+		{"shot": "catching", "picture": IMAGES + "catching.jpg"},
+		{"hold": ["move_forward"], "frames": 8},
+		{"wait": 25},
+		{"shot": "clinging", "picture": IMAGES + "clinging.jpg"},
+		{"wait": 15},
+		# W held tops out (from Clinging), then on over the top and down to the overhang.
+		{"hold": ["move_forward"], "frames": 26},
+		{"shot": "climbing", "picture": IMAGES + "climbing.jpg"},
+		{"hold": ["move_forward"], "frames": 34},
 		{"hold": ["move_forward"], "frames": 132},
 		{"hold": ["move_forward", "jump"], "frames": 1},
 		{"hold": ["move_forward"], "frames": 14},
-		{"wait": 40},
-		{"hold": ["move_forward"], "frames": 90},
+		{"wait": 30},
+		{"shot": "hanging", "picture": IMAGES + "hanging.jpg"},
+		{"wait": 10},
+		# W held muscles up (from Hanging), then over the lip's top and on into the shaft.
+		{"hold": ["move_forward"], "frames": 35},
+		{"shot": "muscle_up", "picture": IMAGES + "muscle_up.jpg"},
+		{"hold": ["move_forward"], "frames": 55},
 		{"hold": ["move_forward"], "frames": 150},
 		{"wait": 30},
 		{"hold": ["move_forward"], "frames": 85},
 	]
-	steps.append_array(CLIMBING.shaft_climb_steps())
+	steps.append_array(CLIMBING.shaft_climb_steps(IMAGES + "wall_jumping.jpg"))
 	return steps
 
 

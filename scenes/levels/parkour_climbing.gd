@@ -109,20 +109,32 @@ static func ledge_height(feature: String) -> float:
 ## [code]tools/tour.gd[/code]; the course's run and tutorial 10 play them): turn to face the
 ## right wall, jump at it and press jump at it, up the left wall, jump off it back to the right
 ## wall, whose top comes into reach on the way up and is caught (fast: it swings first), then
-## W held climbs out onto it.
-static func shaft_climb_steps() -> Array[Dictionary]:
-	return [
+## W held climbs out onto it. With a [param picture] path, a shot of the first wall jump is
+## saved there.
+static func shaft_climb_steps(picture: String = "") -> Array[Dictionary]:
+	var steps: Array[Dictionary] = [
 		{"hold": ["look_right"], "frames": 31},
 		{"wait": 15},
 		{"hold": ["move_forward", "jump"], "frames": 1},
 		{"hold": ["move_forward"], "frames": 10},
 		{"hold": ["jump"], "frames": 1},
-		{"wait": 40},
-		{"hold": ["jump"], "frames": 1},
-		{"wait": 75},
-		{"hold": ["move_forward"], "frames": 40},
-		{"wait": 50},
+		{"wait": 8},
 	]
+	if not picture.is_empty():
+		steps.append({"shot": "wall_jumping", "picture": picture})
+	(
+		steps
+		. append_array(
+			[
+				{"wait": 32},
+				{"hold": ["jump"], "frames": 1},
+				{"wait": 75},
+				{"hold": ["move_forward"], "frames": 40},
+				{"wait": 50},
+			]
+		)
+	)
+	return steps
 
 
 ## A solid block whose face is at [param face] (its middle, on the floor) and whose top is

@@ -320,6 +320,8 @@ func test_a_drop_falls_and_is_not_caught_again_at_once() -> void:
 func test_the_shaft_is_wall_jumped_to_its_top() -> void:
 	await _go_to(7)
 	for step: Dictionary in Tutorial.shaft_steps():
+		if not (step.has("hold") or step.has("wait")):
+			continue
 		var actions: Array = step.get("hold", [])
 		release_all()
 		for action: Variant in actions:

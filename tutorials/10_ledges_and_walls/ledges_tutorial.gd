@@ -287,6 +287,12 @@ static func draw_casts(records: Array[UltraCastRecord], duration: float = 0.0) -
 
 func _on_frame_casts_finished(records: Array[UltraCastRecord]) -> void:
 	draw_casts(records)
+	for record in records:
+		if record.id.begins_with("climb/") and not record.success:
+			# A refused climb switches nothing: keep its casts drawn like a decision's.
+			decision_casts = records.duplicate()
+			draw_casts(decision_casts, DECISION_SECONDS)
+			return
 
 
 func _on_state_switched(entity: Node, switch: UltraStateSwitch) -> void:
@@ -327,16 +333,105 @@ func _add_signs() -> void:
 ## with its casts. Steps of [code]tools/tour.gd[/code].
 func tour_steps() -> Array[Dictionary]:
 	const IMAGES := "res://tutorials/10_ledges_and_walls/images/"
+	var steps: Array[Dictionary] = [{"wait": 20}]
+	# 1: up to the 1.6 m wall, jump: the hands reach for the edge.
+	steps.append_array(_catch_steps())
+	steps.insert(steps.size() - 2, {"shot": "catch", "picture": IMAGES + "catch.jpg"})
+	# 2: off the tower onto the wall below: the swing.
+	(
+		steps
+		. append_array(
+			[
+				{"hold": ["ledge_station_2"], "frames": 1},
+				{"wait": 15},
+				{"hold": ["move_forward"], "frames": 130},
+				{"shot": "hard_catch", "picture": IMAGES + "hard_catch.jpg"},
+				{"wait": 40},
+				{"hold": ["ledge_station_3"], "frames": 1},
+				{"wait": 15},
+			]
+		)
+	)
+	# 3: clinging on the wall, then shimmied over the overhang: hanging.
+	steps.append_array(_catch_steps())
+	(
+		steps
+		. append_array(
+			[
+				{"wait": 40},
+				{"shot": "cling", "picture": IMAGES + "cling.jpg"},
+				{"hold": ["move_right"], "frames": 170},
+				{"wait": 10},
+				{"shot": "hang", "picture": IMAGES + "hang.jpg"},
+				{"hold": ["ledge_station_4"], "frames": 1},
+				{"wait": 15},
+			]
+		)
+	)
+	# 4: along the ledge to the pillar.
+	steps.append_array(_catch_steps())
+	(
+		steps
+		. append_array(
+			[
+				{"wait": 40},
+				{"hold": ["move_right"], "frames": 240},
+				{"shot": "shimmy", "picture": IMAGES + "shimmy.jpg"},
+				{"hold": ["ledge_station_5"], "frames": 1},
+				{"wait": 15},
+			]
+		)
+	)
+	# 5: the muscle-up from the overhang.
+	steps.append_array(_catch_steps())
+	(
+		steps
+		. append_array(
+			[
+				{"wait": 40},
+				{"hold": ["move_forward"], "frames": 35},
+				{"shot": "muscle_up", "picture": IMAGES + "muscle_up.jpg"},
+				{"hold": ["move_forward"], "frames": 40},
+				{"hold": ["ledge_station_6"], "frames": 1},
+				{"wait": 15},
+			]
+		)
+	)
+	# 6: no room under the ceiling: both room capsules red.
+	steps.append_array(_catch_steps())
+	(
+		steps
+		. append_array(
+			[
+				{"wait": 40},
+				{"hold": ["move_forward"], "frames": 20},
+				{"wait": 10},
+				{"shot": "refused", "picture": IMAGES + "refused.jpg"},
+				{"hold": ["ledge_station_8"], "frames": 1},
+				{"wait": 15},
+			]
+		)
+	)
+	# 8: wall to wall up the shaft.
+	steps.append_array(shaft_steps(IMAGES + "wall_jump.jpg"))
+	return steps
+
+
+## Walk up to the wall in front of a station's spawn, jump and catch it (steps).
+static func _catch_steps() -> Array[Dictionary]:
 	return [
-		{"wait": 20},
-		{"shot": "stations", "picture": IMAGES + "stations.jpg"},
+		{"hold": ["move_forward"], "frames": 85},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 6},
+		{"hold": ["move_forward"], "frames": 8},
 	]
 
 
 ## The scripted input that climbs the shaft from its station's spawn: into the middle of the
 ## shaft, then the section's [code]shaft_climb_steps()[/code] (wall to wall, catch the top,
 ## climb out). The tour and the tutorial's test play the same steps.
-static func shaft_steps() -> Array[Dictionary]:
+## With a [param picture] path, a shot of the first wall jump is saved there.
+static func shaft_steps(picture: String = "") -> Array[Dictionary]:
 	var steps: Array[Dictionary] = [{"hold": ["move_forward"], "frames": 160}]
-	steps.append_array(Section.shaft_climb_steps())
+	steps.append_array(Section.shaft_climb_steps(picture))
 	return steps
