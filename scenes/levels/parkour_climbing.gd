@@ -122,18 +122,14 @@ static func shaft_climb_steps(picture: String = "") -> Array[Dictionary]:
 	]
 	if not picture.is_empty():
 		steps.append({"shot": "wall_jumping", "picture": picture})
-	(
-		steps
-		. append_array(
-			[
-				{"wait": 32},
-				{"hold": ["jump"], "frames": 1},
-				{"wait": 75},
-				{"hold": ["move_forward"], "frames": 40},
-				{"wait": 50},
-			]
-		)
-	)
+	var rest: Array[Dictionary] = [
+		{"wait": 32},
+		{"hold": ["jump"], "frames": 1},
+		{"wait": 75},
+		{"hold": ["move_forward"], "frames": 40},
+		{"wait": 50},
+	]
+	steps.append_array(rest)
 	return steps
 
 

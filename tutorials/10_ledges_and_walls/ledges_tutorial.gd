@@ -335,96 +335,79 @@ func tour_steps() -> Array[Dictionary]:
 	const IMAGES := "res://tutorials/10_ledges_and_walls/images/"
 	var steps: Array[Dictionary] = [{"wait": 20}]
 	# 1: up to the 1.6 m wall, jump: the hands reach for the edge.
-	steps.append_array(_catch_steps())
-	steps.insert(steps.size() - 2, {"shot": "catch", "picture": IMAGES + "catch.jpg"})
+	steps.append_array(_catch_steps(IMAGES + "catch.jpg"))
 	# 2: off the tower onto the wall below: the swing.
-	(
-		steps
-		. append_array(
-			[
-				{"hold": ["ledge_station_2"], "frames": 1},
-				{"wait": 15},
-				{"hold": ["move_forward"], "frames": 130},
-				{"shot": "hard_catch", "picture": IMAGES + "hard_catch.jpg"},
-				{"wait": 40},
-				{"hold": ["ledge_station_3"], "frames": 1},
-				{"wait": 15},
-			]
-		)
-	)
+	var hard_catch: Array[Dictionary] = [
+		{"hold": ["ledge_station_2"], "frames": 1},
+		{"wait": 15},
+		{"hold": ["move_forward"], "frames": 130},
+		{"shot": "hard_catch", "picture": IMAGES + "hard_catch.jpg"},
+		{"wait": 40},
+		{"hold": ["ledge_station_3"], "frames": 1},
+		{"wait": 15},
+	]
+	steps.append_array(hard_catch)
 	# 3: clinging on the wall, then shimmied over the overhang: hanging.
 	steps.append_array(_catch_steps())
-	(
-		steps
-		. append_array(
-			[
-				{"wait": 40},
-				{"shot": "cling", "picture": IMAGES + "cling.jpg"},
-				{"hold": ["move_right"], "frames": 170},
-				{"wait": 10},
-				{"shot": "hang", "picture": IMAGES + "hang.jpg"},
-				{"hold": ["ledge_station_4"], "frames": 1},
-				{"wait": 15},
-			]
-		)
-	)
+	var cling_and_hang: Array[Dictionary] = [
+		{"wait": 40},
+		{"shot": "cling", "picture": IMAGES + "cling.jpg"},
+		{"hold": ["move_right"], "frames": 170},
+		{"wait": 10},
+		{"shot": "hang", "picture": IMAGES + "hang.jpg"},
+		{"hold": ["ledge_station_4"], "frames": 1},
+		{"wait": 15},
+	]
+	steps.append_array(cling_and_hang)
 	# 4: along the ledge to the pillar.
 	steps.append_array(_catch_steps())
-	(
-		steps
-		. append_array(
-			[
-				{"wait": 40},
-				{"hold": ["move_right"], "frames": 240},
-				{"shot": "shimmy", "picture": IMAGES + "shimmy.jpg"},
-				{"hold": ["ledge_station_5"], "frames": 1},
-				{"wait": 15},
-			]
-		)
-	)
-	# 5: the muscle-up from the overhang.
+	var shimmy: Array[Dictionary] = [
+		{"wait": 40},
+		{"hold": ["move_right"], "frames": 240},
+		{"shot": "shimmy", "picture": IMAGES + "shimmy.jpg"},
+		{"hold": ["ledge_station_5"], "frames": 1},
+		{"wait": 15},
+	]
+	steps.append_array(shimmy)
+	# 5: the muscle-up from the overhang (W held).
 	steps.append_array(_catch_steps())
-	(
-		steps
-		. append_array(
-			[
-				{"wait": 40},
-				{"hold": ["move_forward"], "frames": 35},
-				{"shot": "muscle_up", "picture": IMAGES + "muscle_up.jpg"},
-				{"hold": ["move_forward"], "frames": 40},
-				{"hold": ["ledge_station_6"], "frames": 1},
-				{"wait": 15},
-			]
-		)
-	)
+	var muscle_up: Array[Dictionary] = [
+		{"wait": 50},
+		{"hold": ["move_forward"], "frames": 40},
+		{"shot": "muscle_up", "picture": IMAGES + "muscle_up.jpg"},
+		{"hold": ["move_forward"], "frames": 40},
+		{"hold": ["ledge_station_6"], "frames": 1},
+		{"wait": 15},
+	]
+	steps.append_array(muscle_up)
 	# 6: no room under the ceiling: both room capsules red.
 	steps.append_array(_catch_steps())
-	(
-		steps
-		. append_array(
-			[
-				{"wait": 40},
-				{"hold": ["move_forward"], "frames": 20},
-				{"wait": 10},
-				{"shot": "refused", "picture": IMAGES + "refused.jpg"},
-				{"hold": ["ledge_station_8"], "frames": 1},
-				{"wait": 15},
-			]
-		)
-	)
+	var refused: Array[Dictionary] = [
+		{"wait": 40},
+		{"hold": ["move_forward"], "frames": 20},
+		{"wait": 10},
+		{"shot": "refused", "picture": IMAGES + "refused.jpg"},
+		{"hold": ["ledge_station_8"], "frames": 1},
+		{"wait": 15},
+	]
+	steps.append_array(refused)
 	# 8: wall to wall up the shaft.
 	steps.append_array(shaft_steps(IMAGES + "wall_jump.jpg"))
 	return steps
 
 
-## Walk up to the wall in front of a station's spawn, jump and catch it (steps).
-static func _catch_steps() -> Array[Dictionary]:
-	return [
+## Walk up to the wall in front of a station's spawn, jump and catch it (steps); with a
+## [param picture] path, a shot of the hands reaching for the edge is saved there.
+static func _catch_steps(picture: String = "") -> Array[Dictionary]:
+	var steps: Array[Dictionary] = [
 		{"hold": ["move_forward"], "frames": 85},
 		{"hold": ["move_forward", "jump"], "frames": 1},
 		{"hold": ["move_forward"], "frames": 6},
-		{"hold": ["move_forward"], "frames": 8},
 	]
+	if not picture.is_empty():
+		steps.append({"shot": "catch", "picture": picture})
+	steps.append({"hold": ["move_forward"], "frames": 8})
+	return steps
 
 
 ## The scripted input that climbs the shaft from its station's spawn: into the middle of the
