@@ -5,7 +5,9 @@ extends Node3D
 ## line's start marker [member run_start] when it is [constant RUN_START]. The parkour line needs
 ## every move in order: roll off the 6 m tower, vault onto the box and over the thin wall
 ## ([ParkourLine]), slide under the bar, slide down the ice and the concrete ramp and crawl
-## through the vent (the slide-and-crawl section) to the finish. The run time (from leaving the
+## through the vent (the slide-and-crawl section), then cling to the 1.6 m wall and top out, hang
+## from the overhang and muscle up, and wall-jump up the shaft (the climbing section,
+## [code]parkour_climbing.gd[/code]) to the finish on its top. The run time (from leaving the
 ## start or the first input to the finish trigger) shows on the HUD; [code]R[/code]
 ## ([constant RESTART_RUN]) puts the player back on the start.
 ## [br][method tour_steps] is the scripted input that `make play` runs on a machine without a

@@ -93,11 +93,11 @@ const STATIONS: Array[Dictionary] = [
 	{
 		"name": "ClimbUp",
 		"spawn": "Overhang",
-		"press": "catch the overhang, then W + Space: a muscle-up (clinging, a top-out)",
+		"press": "catch the overhang, then hold W: a muscle-up (clinging, a top-out)",
 		"casts": "climb/room capsule on the top (climb/room_crouched if it overlaps)",
 		"rule":
 		(
-			"Forward + jump while hanging or clinging, if a capsule (standing, else crouched)"
+			"Forward held (or forward + jump) on the ledge, if a capsule (standing, else crouched)"
 			+ " fits on the top: from Hanging a muscle-up (up until the chest clears the edge,"
 			+ " then forward), from Clinging a quicker top-out (the feet push off the wall)."
 		),
@@ -105,7 +105,7 @@ const STATIONS: Array[Dictionary] = [
 	{
 		"name": "Refused",
 		"spawn": "LowCeiling",
-		"press": "catch the ledge under the red ceiling, then W + Space",
+		"press": "catch the ledge under the red ceiling, then hold W",
 		"casts": "climb/room and climb/room_crouched: both red under the ceiling",
 		"rule":
 		(
@@ -142,7 +142,7 @@ const STATIONS: Array[Dictionary] = [
 const Section := preload("res://scenes/levels/parkour_climbing.gd")
 const HELP := """[b]Tutorial 10 — ledges and walls[/b]   1–8: go to a station   V: first/third view
 WASD move · Space jump (at a wall: catch) · mouse (click) look
-On a ledge: A/D shimmy · W + Space climb · Space wall-jump (clinging) · C drop
+On a ledge: A/D shimmy · W held climb · Space wall-jump (clinging) · C drop
 Rays: [color=#4dff66]green[/color] = did what was intended, [color=#ff4d4d]red[/color] = did not"""
 
 ## The station the player was last sent to (an index into [constant STATIONS]).
