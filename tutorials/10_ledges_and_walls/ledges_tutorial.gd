@@ -70,7 +70,7 @@ const STATIONS: Array[Dictionary] = [
 		"name": "HangCling",
 		"spawn": "Cling",
 		"press": "catch the ledge, then D: the left half is a wall, the right half an overhang",
-		"casts": "ledge/brace at the catch, then cling/feet/l + r every frame",
+		"casts": "cling/feet/l + r: from the hang towards the wall, every frame",
 		"rule":
 		(
 			"Rays under the ledge at the feet look for a wall to brace on: found → Clinging (feet"
