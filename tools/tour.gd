@@ -8,7 +8,7 @@ extends SceneTree
 ## [code]--scene[/code] defaults to the project's main scene, [code]--out[/code] to
 ## [code]out[/code]. Every [code]shot[/code] step saves [code]<out>/<scene>_<shot>.png[/code];
 ## with [code]--pictures[/code] a step's [code]picture[/code] path (a README image) is written too,
-## as JPEG, at most [constant PICTURE_WIDTH] pixels wide.
+## as JPEG, at most [constant PICTURE_WIDTH] pixels wide; only the shots' frames are drawn then.
 ## [br]Steps: [code]{"wait": frames}[/code] (nothing held),
 ## [code]{"hold": [actions], "frames": n}[/code] (exactly these actions held for n frames: one
 ## held by two steps in a row stays pressed, a new one is seen as just pressed in its first
@@ -55,6 +55,9 @@ func _run() -> void:
 	var recorder: UltraReplayRecorder = _recorder_for(scene) if _options.has("replay") else null
 	var steps: Array = scene.call("tour_steps")
 	var shots := 0
+	# Taking pictures, only the shots' frames are drawn (software rendering is most of a tour's
+	# time); the game runs the same frames either way.
+	RenderingServer.render_loop_enabled = not _options.has("pictures")
 	for step: Dictionary in steps:
 		if step.has("wait"):
 			_set_held([])
@@ -131,7 +134,10 @@ func _set_held(actions: Array) -> void:
 func _shot(scene_path: String, out_dir: String, step: Dictionary) -> void:
 	if DisplayServer.get_name() == "headless":
 		return  # Nothing is drawn headless (and frame_post_draw never comes): no picture.
+	var drawing := RenderingServer.render_loop_enabled
+	RenderingServer.render_loop_enabled = true
 	await RenderingServer.frame_post_draw
+	RenderingServer.render_loop_enabled = drawing
 	var image := root.get_texture().get_image()
 	if image == null or image.is_empty():
 		printerr("tour: no image to save (is a display or --gfx missing?)")

@@ -324,8 +324,9 @@ func _add_signs() -> void:
 		label.outline_size = 8
 		label.width = 600.0
 		label.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
-		# In the gap beside the lane, over the run-up: readable from the spawn.
-		label.position = spawn_point(i) + Vector3(2.5, 2.0, -1.0)
+		# Up in the gap left of the lane, over the run-up: readable from the spawn, out of the
+		# camera's way when the player moves right along a ledge.
+		label.position = spawn_point(i) + Vector3(-2.5, 3.2, -1.5)
 		add_child(label)
 
 
