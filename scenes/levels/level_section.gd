@@ -66,8 +66,11 @@ func spawn_names() -> PackedStringArray:
 
 
 ## Adds the spawn point [param feature] at [param spawn] (section space) and a label reading
-## [param text] above it (when [member show_labels]).
-func add_feature(feature: String, text: String, spawn: Vector3) -> void:
+## [param text] at [param label_offset] from it (above it by default; when
+## [member show_labels]).
+func add_feature(
+	feature: String, text: String, spawn: Vector3, label_offset := Vector3(0.0, 2.2, -0.5)
+) -> void:
 	add_spawn(feature, spawn)
 	if not show_labels:
 		return
@@ -76,7 +79,7 @@ func add_feature(feature: String, text: String, spawn: Vector3) -> void:
 	label.text = text
 	label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
 	label.pixel_size = 0.01
-	label.position = spawn + Vector3(0.0, 2.2, -0.5)
+	label.position = spawn + label_offset
 	_geometry.add_child(label)
 
 

@@ -105,6 +105,12 @@ static func ledge_height(feature: String) -> float:
 	return 0.0
 
 
+## Adds the spawn point [param feature] [constant RUN_UP] in front of [param face] and its label
+## [param text] over the feature, [param top] high (out of the way of a run at it).
+func _add_feature_at(feature: String, text: String, face: Vector3, top: float) -> void:
+	add_feature(feature, text, face + Vector3(0.0, 0.0, RUN_UP), Vector3(0.0, top + 0.6, -RUN_UP))
+
+
 ## The scripted input that climbs the wall-jump shaft from its middle, facing into it (steps of
 ## [code]tools/tour.gd[/code]; the course's run and tutorial 10 play them): turn to face the
 ## right wall, jump at it and press jump at it, up the left wall, jump off it back to the right
@@ -118,7 +124,8 @@ static func shaft_climb_steps(picture: String = "") -> Array[Dictionary]:
 		{"hold": ["move_forward", "jump"], "frames": 1},
 		{"hold": ["move_forward"], "frames": 10},
 		{"hold": ["jump"], "frames": 1},
-		{"wait": 8},
+		# The view turns up the shaft (the camera's pitch only: the moves follow the body).
+		{"hold": ["look_up"], "frames": 8},
 	]
 	if not picture.is_empty():
 		steps.append({"shot": "wall_jumping", "picture": picture})
@@ -157,7 +164,7 @@ func _build_wall(feature: String, face: Vector3, height: float, width: float) ->
 	var text := "%.1f m: jump, catch, W + Space climbs" % height
 	if height > 3.3:
 		text = "%.1f m: out of reach" % height
-	add_feature(feature, text, face + Vector3(0.0, 0.0, RUN_UP))
+	_add_feature_at(feature, text, face, height)
 
 
 ## An overhang: a lip [constant LIP_THICKNESS] thick whose top is [param height] high, the wall
@@ -172,7 +179,7 @@ func _build_overhang(feature: String, face: Vector3, height: float, width: float
 		_WALL_COLOR,
 		feature + "Wall"
 	)
-	add_feature(feature, "overhang %.1f m: hang, muscle up" % height, face + Vector3(0, 0, RUN_UP))
+	_add_feature_at(feature, "overhang %.1f m: hang, muscle up" % height, face, height)
 
 
 ## The 3 m wall with a box in front of its left half to jump from.
@@ -205,7 +212,7 @@ func _build_hang_cling(face: Vector3) -> void:
 		_WALL_COLOR,
 		"HangWall"
 	)
-	add_feature("HangCling", "cling (left) · hang (right)", face + Vector3(0, 0, RUN_UP))
+	_add_feature_at("HangCling", "cling (left) · hang (right)", face, HANG_CLING_HEIGHT)
 	add_spawn("Cling", face + Vector3(-1.5, 0.0, RUN_UP))
 	add_spawn("Hang", face + Vector3(1.5, 0.0, RUN_UP))
 
@@ -234,11 +241,8 @@ func _build_low_ceiling(face: Vector3) -> void:
 		ceiling_bottom
 	)
 	_block(face + Vector3(0.0, 0.0, -2.1), ceiling_bottom, 3.4, 0.4, _STOP_COLOR, "LowCeilingBack")
-	add_feature(
-		"LowCeiling",
-		"ceiling %.1f m over the top: no climb" % CEILING_ROOM,
-		face + Vector3(0, 0, RUN_UP)
-	)
+	var text := "ceiling %.1f m over the top: no climb" % CEILING_ROOM
+	_add_feature_at("LowCeiling", text, face, ceiling_bottom + UltraLevelGeometry.SLAB_THICKNESS)
 
 
 ## A tower [constant TOWER_HEIGHT] high and, [constant TOWER_GAP] beyond it, a wall to catch
@@ -274,8 +278,6 @@ func _build_shaft(face: Vector3) -> void:
 		_WALL_COLOR,
 		"ShaftBack"
 	)
-	add_feature(
-		"Shaft",
-		"wall-jump shaft %.0f m: Space at a wall" % SHAFT_DEPTH,
-		face + Vector3(0, 0, RUN_UP)
+	_add_feature_at(
+		"Shaft", "wall-jump shaft %.0f m: Space at a wall" % SHAFT_DEPTH, face, SHAFT_DEPTH
 	)
