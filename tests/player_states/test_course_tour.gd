@@ -2,7 +2,9 @@ extends PlayerStatesTest
 ## The playable course for about a minute: its scripted tour, then a scripted wander (runs,
 ## jumps, crouches, turns), with no engine error and no NaN in the body, the channels or a bone.
 ## [br]Each run lasts [constant FRAMES] frames (60 s of game time; the runner's per-test
-## timeout, which counts game time, is 120 s); a second run wanders from the rubble.
+## timeout, which counts game time, is 120 s) or, for the tour, as long as its steps (about 74 s
+## with the parkour line's climbing section; then it does not wander); a second run wanders from
+## the rubble.
 
 const COURSE := "res://scenes/levels/course.tscn"
 const FRAMES := 3600
