@@ -5,7 +5,9 @@ extends Node3D
 ## line's start marker [member run_start] when it is [constant RUN_START]. The parkour line needs
 ## every move in order: roll off the 6 m tower, vault onto the box and over the thin wall
 ## ([ParkourLine]), slide under the bar, slide down the ice and the concrete ramp and crawl
-## through the vent (the slide-and-crawl section) to the finish. The run time (from leaving the
+## through the vent (the slide-and-crawl section), then cling to the 1.6 m wall and top out, hang
+## from the overhang and muscle up, and wall-jump up the shaft (the climbing section,
+## [code]parkour_climbing.gd[/code]) to the finish on its top. The run time (from leaving the
 ## start or the first input to the finish trigger) shows on the HUD; [code]R[/code]
 ## ([constant RESTART_RUN]) puts the player back on the start. A fall below the
 ## [member kill_plane] puts the player back on the spawn or, once on the line, on its start, and
@@ -25,6 +27,8 @@ enum RunPhase { IDLE, READY, RUNNING, FINISHED }
 const RUN_START := "RunStart"
 ## The action that puts the player back on the start marker (registered by the course: R).
 const RESTART_RUN := &"restart_run"
+## The climbing section's script (its shaft's scripted climb is the run's last part).
+const CLIMBING := preload("res://scenes/levels/parkour_climbing.gd")
 
 ## The course's spawn point the player starts at (see the course's Spawns node), or
 ## [constant RUN_START].
@@ -204,8 +208,48 @@ func parkour_run_steps() -> Array[Dictionary]:
 		{"hold": ["move_forward", "crouch"], "frames": 60},
 		{"shot": "crawling", "picture": IMAGES + "crawling.jpg"},
 		{"hold": ["move_forward", "crouch"], "frames": 340},
-		{"hold": ["move_forward"], "frames": 90},
 	]
+	steps.append_array(climbing_run_steps())
+	return steps
+
+
+## The parkour line's last part, through the climbing section from the vent's exit (steps of
+## [code]tools/tour.gd[/code]): cling to the 1.6 m wall and top out, hang from the overhang and
+## muscle up, wall-jump up the shaft, catch its top and climb out onto the finish.
+func climbing_run_steps() -> Array[Dictionary]:
+	const IMAGES := "res://scenes/levels/images/"
+	var steps: Array[Dictionary] = [
+		# Stand up out of the vent, turn to the climbing section, walk up to the 1.6 m wall.
+		{"wait": 30},
+		{"hold": ["look_left"], "frames": 31},
+		{"wait": 15},
+		{"hold": ["move_forward"], "frames": 185},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 6},
+		{"shot": "catching", "picture": IMAGES + "catching.jpg"},
+		{"hold": ["move_forward"], "frames": 8},
+		{"wait": 25},
+		{"shot": "clinging", "picture": IMAGES + "clinging.jpg"},
+		{"wait": 15},
+		# W held tops out (from Clinging), then on over the top and down to the overhang.
+		{"hold": ["move_forward"], "frames": 26},
+		{"shot": "climbing", "picture": IMAGES + "climbing.jpg"},
+		{"hold": ["move_forward"], "frames": 34},
+		{"hold": ["move_forward"], "frames": 132},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward"], "frames": 14},
+		{"wait": 30},
+		{"shot": "hanging", "picture": IMAGES + "hanging.jpg"},
+		{"wait": 10},
+		# W held muscles up (from Hanging), then over the lip's top and on into the shaft.
+		{"hold": ["move_forward"], "frames": 35},
+		{"shot": "muscle_up", "picture": IMAGES + "muscle_up.jpg"},
+		{"hold": ["move_forward"], "frames": 55},
+		{"hold": ["move_forward"], "frames": 150},
+		{"wait": 30},
+		{"hold": ["move_forward"], "frames": 85},
+	]
+	steps.append_array(CLIMBING.shaft_climb_steps(IMAGES + "wall_jumping.jpg"))
 	return steps
 
 
