@@ -24,13 +24,37 @@ func _enter() -> void:
 	base_velocity_h = player.velocity_h
 
 
-## Steps the horizontal velocity: base damps, input steers.
+## Steps the horizontal velocity: base damps, input steers; when this frame's horizontal motion
+## would hit a wall (one [method PhysicsBody3D.test_move]), the part into it is taken off
+## ([method clip_into_wall]).
 func apply_air_control(delta: float) -> void:
 	var body := player
 	base_velocity_h = damp_vector2(
 		base_velocity_h, Vector2.ZERO, horizontal_velocity_damping, delta
 	)
-	body.velocity_h = base_velocity_h + body.movement_to_velocity() * movement_manipulation_factor
+	var velocity_h := base_velocity_h + body.movement_to_velocity() * movement_manipulation_factor
+	var ahead := KinematicCollision3D.new()
+	var motion := UltraPlayer.to_vector3(velocity_h) * delta
+	if (
+		not motion.is_zero_approx()
+		and body.test_move(body.global_transform, motion, ahead, body.safe_margin, true)
+	):
+		base_velocity_h = clip_into_wall(base_velocity_h, ahead.get_normal())
+		velocity_h = clip_into_wall(velocity_h, ahead.get_normal())
+	body.velocity_h = velocity_h
+
+
+## [param velocity_h] without its part into a wall facing [param normal]:
+## [code]v − n_h · min(v · n_h, 0)[/code] ([code]n_h[/code] the normal made horizontal; a floor
+## or a ceiling changes nothing). Pushing into a wall must not be kept: the floating
+## [method CharacterBody3D.move_and_slide] turns the blocked motion's length into motion along
+## the wall, upwards too, and a jump at a wall with forward held would climb it.
+static func clip_into_wall(velocity_h: Vector2, normal: Vector3) -> Vector2:
+	var flat := Vector2(normal.x, normal.z)
+	if flat.length_squared() < 1e-4:
+		return velocity_h
+	flat = flat.normalized()
+	return velocity_h - flat * minf(velocity_h.dot(flat), 0.0)
 
 
 func _required_helpers() -> Array[Script]:

@@ -8,12 +8,17 @@ extends ParkourLedgeState
 ## [member ParkourLedgeData.catch_velocity]). For the TimeDuration helper's duration the body is
 ## placed directly on [method pull_point], from where it caught to
 ## [method ParkourLedgeData.hang_position], turning to face the wall; the hands' channels blend
-## onto the edge's points (the preset's fixed-time interpolation). Then: a catch faster than
-## [member recover_speed_threshold] → HangingRecovering; else Clinging when the feet find the
-## wall ([method ParkourLedgeState.find_wall_under_feet]), Hanging when they do not.
+## onto the edge's points (the preset's fixed-time interpolation). Then: a hard catch (falling
+## faster than [member recover_speed_threshold], [method is_hard_catch]) → HangingRecovering;
+## else Clinging when the feet find the wall ([method ParkourLedgeState.find_wall_under_feet]),
+## Hanging when they do not.
 
 @export_group("Catch")
-## Catch speeds above this (m/s) swing before the hang settles (HangingRecovering).
+## A catch falling faster than this, m/s (the downward speed at the catch only: how fast the
+## player runs does not count), swings before the hang settles (HangingRecovering). A fall from
+## rest reaches [code]√(2 g h)[/code]: the default 5 m/s is a fall of about 1.3 m, so a catch
+## after a fall of 1.5 m or more (5.4 m/s) is hard, a walking or running jump's catch (falling
+## at most a metre from its top) is gentle.
 @export_range(0.0, 20.0, 0.1, "or_greater", "suffix:m/s") var recover_speed_threshold := 5.0
 
 ## Where the catch started (feet, global).
@@ -50,10 +55,16 @@ func _component_physics_process(_delta: float) -> void:
 			queue_state_switch(ParkourFalling)
 			return
 		ledge_data.can_brace = find_wall_under_feet()
-		if ledge_data.catch_velocity.length() > recover_speed_threshold:
+		if is_hard_catch(ledge_data.catch_velocity, recover_speed_threshold):
 			queue_state_switch(ParkourHangingRecovering)
 		else:
 			queue_state_switch(settled_state())
+
+
+## Whether a catch at [param velocity] is hard: falling faster than [param threshold] m/s,
+## [code]−v_y > threshold[/code] (the horizontal speed does not count).
+static func is_hard_catch(velocity: Vector3, threshold: float) -> bool:
+	return -velocity.y > threshold
 
 
 ## The body's place at [param p] (0 → 1) of the pull from [param start] to [param end]: a

@@ -3,9 +3,11 @@
 class_name ParkourWallJump
 extends UltraAbility
 ## Jumps off a wall [3.3] (design: docs/DESIGN.md, "Ledges and walls"): jump pressed while
-## Clinging (without forward input, which climbs, or back input, which drops), or while Jumping,
-## Falling or WallJumping with a near-vertical wall close in front → WallJumping, pushed away
-## from that wall.
+## Clinging (without forward input, which climbs, or back input, which drops), or while Jumping
+## or Falling with a near-vertical wall close in front → WallJumping, pushed away from that wall.
+## Not while WallJumping (the state is active already: the next wall jump comes once it has
+## turned into Falling at the top), and not off the wall just left within its no-catch window
+## ([method ParkourLedgeData.may_catch]): one push per wall, the opposite wall of a shaft next.
 ##
 ## In the air the wall is found by one forward ray at chest height ([code]wall_jump/wall[/code],
 ## [member wall_ray_height], [member wall_ray_length]); it is cast only on the frame jump is
@@ -43,7 +45,7 @@ func _component_physics_process(_delta: float) -> void:
 			return
 		queue_state_switch(ParkourWallJumping, QueuePolicy.OVERWRITE)
 		return
-	if not (state is ParkourJumping or state is ParkourFalling or state is ParkourWallJumping):
+	if not (state is ParkourJumping or state is ParkourFalling):
 		return
 	var wall := find_wall(player)
 	if wall == null:
@@ -55,14 +57,18 @@ func _component_physics_process(_delta: float) -> void:
 	queue_state_switch(ParkourWallJumping, QueuePolicy.OVERWRITE)
 
 
-## The wall close in front of [param player] (one recorded forward ray), or [code]null[/code].
+## The wall close in front of [param player] (one recorded forward ray), or [code]null[/code]:
+## also when it is the wall just pushed off, within its no-catch window (the ray then failed).
 func find_wall(player: UltraPlayer) -> UltraCastRecord:
 	var from := player.global_position + Vector3.UP * wall_ray_height
 	var to := from + player.direction_vector * wall_ray_length
 	var record := player.ray_cast(from, to, false, true, "wall_jump/wall")
 	if not record.hit:
 		return null
-	if not ParkourCatchLedge.is_wall(record.normal, max_wall_angle):
+	if (
+		not ParkourCatchLedge.is_wall(record.normal, max_wall_angle)
+		or (ledge_data != null and not ledge_data.may_catch(record.collider))
+	):
 		record.hit_intended = false
 		return null
 	return record

@@ -185,3 +185,22 @@ func test_the_replay_timeline_shows_the_ledge_states_and_their_casts() -> void:
 			ids.append(str(cast.get("id", "")))
 	for id: String in ["ledge/top/l", "cling/feet/l", "climb/room"]:
 		assert_has(ids, id, "the replay keeps the %s cast" % id)
+
+
+func test_forward_already_held_then_jump_tops_out_while_clinging() -> void:
+	level.add_floor()
+	add_wall(TOP)
+	await spawn(Vector3.ZERO)
+	assert_true(await jump_and_catch(), "catches: %s" % [states])
+	await step_physics(10)
+	assert_eq(state(), "Clinging", "braced: %s" % [states])
+	# W held for a few frames first (less than the hold that climbs alone), then Space.
+	hold(&"move_forward")
+	await step_physics(4)
+	assert_eq(state(), "Clinging", "forward alone has not climbed yet")
+	await tap(&"jump")
+	await step_physics(2)
+	release_all()
+	assert_true(went_through(["Clinging", "ClimbingUpTopOut"]), "tops out: %s" % [states])
+	assert_false(states.has("WallJumping"), "no wall jump: %s" % [states])
+	assert_no_engine_errors()

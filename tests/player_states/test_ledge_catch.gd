@@ -172,3 +172,47 @@ func test_ledge_data_places_the_hang_below_the_hands_and_out_from_the_face() -> 
 	assert_almost_eq(data.top_height, 2.1, 1e-6, "the higher grip")
 	data.hang_floor = 0.5
 	assert_almost_eq(data.hang_position().y, 0.5, 1e-6, "never below the floor")
+
+
+## The highest the feet get in the 60 frames after a jump with forward held.
+func _jump_peak() -> float:
+	hold(&"move_forward")
+	await tap(&"jump")
+	hold(&"move_forward")
+	var peak := player.global_position.y
+	for i in 60:
+		await step_physics()
+		peak = maxf(peak, player.global_position.y)
+	release_all()
+	return peak
+
+
+func test_a_jump_into_a_wall_with_forward_held_peaks_as_in_the_open() -> void:
+	level.add_floor()
+	await spawn(Vector3.ZERO)
+	var open := await _jump_peak()
+	player.free()
+	# Against a wall too high to catch, walked into first.
+	add_wall(5.0, -0.5)
+	await spawn(Vector3.ZERO)
+	await hold_for(&"move_forward", 20)
+	var at_wall := await _jump_peak()
+	var jumping := player.get_node("States/Jumping") as ParkourJumping
+	var formula := jumping.jump_strength * jumping.jump_strength / (2.0 * -jumping.gravity)
+	assert_almost_eq(open, formula, 0.05, "in the open: v²/(2g)")
+	assert_almost_eq(at_wall, open, 0.03, "at the wall as high as in the open")
+	assert_no_engine_errors()
+
+
+func test_a_3_6_m_top_is_not_caught_from_a_standing_jump_at_the_wall() -> void:
+	level.add_floor()
+	add_wall(3.6, -0.5)
+	await spawn(Vector3.ZERO)
+	await hold_for(&"move_forward", 20)
+	hold(&"move_forward")
+	await tap(&"jump")
+	hold(&"move_forward")
+	await step_physics(60)
+	release_all()
+	assert_false(states.has("CatchingLedge"), "out of reach: %s" % [states])
+	assert_no_engine_errors()

@@ -91,8 +91,8 @@ func test_a_hard_catch_swings_in_hanging_recovering_before_it_settles() -> void:
 	release_all()
 	assert_true(caught, "catches while falling: %s" % [states])
 	var data := ledge()
-	var recovering := player.get_node("States/CatchingLedge") as ParkourCatchingLedge
-	assert_gt(data.catch_velocity.length(), recovering.recover_speed_threshold, "a hard catch")
+	var catching := player.get_node("States/CatchingLedge") as ParkourCatchingLedge
+	assert_gt(-data.catch_velocity.y, catching.recover_speed_threshold, "a hard catch")
 	var offsets: Array[float] = []
 	assert_true(await until_state("HangingRecovering", 20), "recovers: %s" % [states])
 	while state() == "HangingRecovering":
@@ -123,3 +123,60 @@ func test_swing_is_a_damped_sine() -> void:
 	assert_almost_eq(ParkourHangingRecovering.swing_amplitude(10.0, 0.012, 0.1), 0.1, 1e-6)
 	assert_almost_eq(ParkourHangingRecovering.swing_amplitude(5.0, 0.012, 0.1), 0.06, 1e-6)
 	assert_almost_eq(ParkourHangingRecovering.swing_amplitude(NAN, 0.012, 0.1), 0.0, 1e-6)
+
+
+func test_a_running_jump_catch_is_gentle() -> void:
+	level.add_floor()
+	add_wall(2.2, -6.0)
+	await spawn(Vector3.ZERO)
+	hold(&"run")
+	hold(&"move_forward")
+	await step_physics(45)
+	var speed := player.velocity_h.length()
+	await tap(&"jump")
+	hold(&"move_forward")
+	var caught := await step_until(func() -> bool: return state() == "CatchingLedge", 90)
+	assert_true(caught, "catches the 2.2 m top on the run: %s" % [states])
+	var data := ledge()
+	var catching := player.get_node("States/CatchingLedge") as ParkourCatchingLedge
+	assert_gt(speed, 3.0, "ran up at %.2f m/s" % speed)
+	assert_gt(data.catch_velocity.length(), 3.0, "fast over the ground at the catch")
+	assert_lt(-data.catch_velocity.y, catching.recover_speed_threshold, "but not falling fast")
+	assert_true(await step_until(on_ledge, 90), "hangs: %s" % [states])
+	release_all()
+	assert_false(states.has("HangingRecovering"), "a gentle catch: %s" % [states])
+	assert_no_engine_errors()
+
+
+func test_a_hard_catch_is_a_fast_fall_whatever_the_speed_over_the_ground() -> void:
+	assert_true(ParkourCatchingLedge.is_hard_catch(Vector3(0, -5.5, 0), 5.0), "falling 5.5 m/s")
+	assert_false(ParkourCatchingLedge.is_hard_catch(Vector3(6, -1, 0), 5.0), "running 6 m/s")
+	assert_false(ParkourCatchingLedge.is_hard_catch(Vector3(0, 6, 0), 5.0), "rising 6 m/s")
+	# A fall from rest of 1.5 m: √(2 · 9.8 · 1.5) ≈ 5.42 m/s, hard under the default threshold.
+	var falling := Vector3(0, -sqrt(2.0 * 9.8 * 1.5), 0)
+	assert_true(ParkourCatchingLedge.is_hard_catch(falling, 5.0), "after a 1.5 m fall")
+
+
+func test_jump_while_wall_jumping_towards_a_wall_neither_errs_nor_jumps_again() -> void:
+	level.add_floor()
+	add_wall(2.2)
+	# The wall the jump goes towards, 1.2 m behind the hang.
+	level.add_box(Vector3(4.0, 6.0, 1.0), Vector3(0, 3.0, 0.9 + 0.5))
+	await spawn(Vector3.ZERO)
+	assert_true(await jump_and_catch(), "catches: %s" % [states])
+	await step_physics(10)
+	assert_eq(state(), "Clinging", "braced: %s" % [states])
+	await tap(&"jump")
+	assert_eq(state(), "WallJumping", "wall-jumps: %s" % [states])
+	var walls_ahead := 0
+	var wall_jump := player.get_node("Abilities/WallJump") as ParkourWallJump
+	for i in 10:
+		var wall_ahead := state() == "WallJumping" and wall_jump.find_wall(player) != null
+		await tap(&"jump")
+		await step_physics()
+		if wall_ahead:
+			walls_ahead += 1
+	assert_gt(walls_ahead, 0, "jump pressed with the wall ahead while wall-jumping: %s" % [states])
+	assert_eq(states.count("WallJumping"), 1, "no second wall jump at once: %s" % [states])
+	assert_eq(reported_errors.size(), 0, "no state machine error: %s" % [reported_errors])
+	assert_no_engine_errors()
