@@ -114,9 +114,9 @@ func _add_feature_at(feature: String, text: String, face: Vector3, top: float) -
 ## The scripted input that climbs the wall-jump shaft from its middle, facing into it (steps of
 ## [code]tools/tour.gd[/code]; the course's run and tutorial 10 play them): turn to face the
 ## right wall, jump at it and press jump at it, up the left wall, jump off it back to the right
-## wall, whose top comes into reach on the way up and is caught (fast: it swings first), then
-## W held climbs out onto it. With a [param picture] path, a shot of the first wall jump is
-## saved there.
+## wall, whose top comes into reach on the way up and is caught (rising: a gentle catch, it
+## clings), then W held climbs out onto it. With a [param picture] path, a shot of the first
+## wall jump is saved there.
 static func shaft_climb_steps(picture: String = "") -> Array[Dictionary]:
 	var steps: Array[Dictionary] = [
 		{"hold": ["look_right"], "frames": 31},
