@@ -21,8 +21,8 @@ const SWAPS: Array[Array] = [
 	["true", "null", "false"],
 	['"[color=red][img]res://icon.svg[/img]"', '"text"', '""'],
 	['["a", 2, null, true]', "[1, 2, 3]", "[]"],
-	['{"a": true, "b": 1.0, "c": "x"}', '{"x": [1, 2, 3], "y": {"z": 1e999}}', "{}"],
-	["[1e999, 0, -1e999]", "1e999", "-1e999", "[1e300, 1e300, 1e300]"],
+	['{"a": true, "b": 1.0, "c": "x"}', '{"x": [1, 2, 3], "y": {"z": 1e400}}', "{}"],
+	["[1e400, 0, -1e400]", "1e400", "-1e400", "[1e300, 1e300, 1e300]"],
 	["@deep_dict", "@deep_array", "@long_text"],
 ]
 ## Where a model float sits in a frame record: position, model rotation and origin, camera
@@ -395,7 +395,7 @@ func _deep_and_odd_roots(plain: Plain, out: Array[Mutant]) -> void:
 		'{"game": %s}' % ('{"a": '.repeat(2000) + "1" + "}".repeat(2000)),
 		"[1, 2, 3]",
 		'"player"',
-		"1e999",
+		"1e400",
 		'{"player": NaN}',
 		"",
 	]:
@@ -410,7 +410,7 @@ func _header_swaps(plain: Plain, out: Array[Mutant]) -> void:
 	var header: Dictionary = JSON.parse_string(plain.header.get_string_from_utf8())
 	for swap: Array in [
 		["frame_rate", '"60"'],
-		["frame_rate", "1e999"],
+		["frame_rate", "1e400"],
 		["bone_names", "{}"],
 		["bone_names", "[1, 2]"],
 		["metadata", "[]"],

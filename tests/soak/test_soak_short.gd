@@ -15,12 +15,15 @@ func test_thirty_six_seconds_of_random_play_stay_clean_and_flat() -> void:
 	soak.sample_seconds = 6.0
 	add_node(soak)
 	await soak.finished
+	await step_physics(1)  # Let the soak finish emitting before anything of it is freed.
 	var report := soak.report()
 	print("\n".join(report))
 	assert_eq(soak.error_count, 0, "errors: %s" % [soak.error_messages])
 	assert_eq(soak.nan_frames, 0, "NaN frames (first %d)" % soak.first_nan_frame)
 	assert_lt(soak.longest_below, CourseSoak.MOMENT_FRAMES + 1, "frames below the kill plane")
-	var first: Dictionary = soak.samples.front()
+	# The second sample is the first after start-up: the first may still count nodes a runner
+	# frees from an earlier test (GUT runs every suite in one process).
+	var first: Dictionary = soak.samples[1] if soak.samples.size() > 1 else soak.samples.front()
 	var full := soak.sample_at(30.0)
 	var last: Dictionary = soak.samples.back()
 	assert_eq(last["nodes"], first["nodes"], "node count")
