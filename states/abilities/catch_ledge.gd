@@ -65,13 +65,21 @@ extends UltraAbility
 var ground_y := 0.0
 
 
+## Acts in the air: jumping, falling, wall-jumping.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourJumping or state is ParkourFalling or state is ParkourWallJumping
+
+
+## Entering the air, the feet's height is the ground left.
+func _acting_changed(now_acting: bool) -> void:
+	var player := entity as UltraPlayer
+	if now_acting and player != null:
+		ground_y = player.global_position.y
+
+
 func _component_physics_process(_delta: float) -> void:
-	var state := current_state
 	var player := entity as UltraPlayer
 	if player == null or ledge_data == null:
-		return
-	if not (state is ParkourJumping or state is ParkourFalling or state is ParkourWallJumping):
-		ground_y = player.global_position.y
 		return
 	if find_ledge(player):
 		queue_state_switch(ParkourCatchingLedge, QueuePolicy.OVERWRITE)

@@ -38,13 +38,19 @@ var held_time := 0.0
 var _refused := false
 
 
+## Acts in the hang: hanging and clinging.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourHanging or state is ParkourClinging
+
+
+## Each hang starts with no hold and no refusal.
+func _acting_changed(_now_acting: bool) -> void:
+	held_time = 0.0
+	_refused = false
+
+
 func _component_physics_process(delta: float) -> void:
-	var state := current_state
-	var from_hanging := state is ParkourHanging
-	if not (from_hanging or state is ParkourClinging):
-		held_time = 0.0
-		_refused = false
-		return
+	var from_hanging := current_state is ParkourHanging
 	var player := entity as UltraPlayer
 	var input := ParkourReceiveInput.of(self)
 	if player == null or ledge_data == null or input == null:

@@ -11,6 +11,11 @@ extends UltraAbility
 @export_range(0.0, 1.0, 0.01) var dead_zone := 0.1
 
 
+## Acts while standing, moving or crouching.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourDefault or state is ParkourMoving or state is ParkourCrouching
+
+
 func _component_physics_process(_delta: float) -> void:
 	var player := entity as UltraPlayer
 	if player == null or player.movement.length() <= dead_zone:

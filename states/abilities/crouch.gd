@@ -6,6 +6,11 @@ extends UltraAbility
 ## Crouching helper from standing up ([method UltraCrouchingHelper.hold_crouch]).
 
 
+## Acts while standing and in every state that crouches (it holds the crouch there).
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourDefault or UltraCrouchingHelper.find_on(state) != null
+
+
 func _component_physics_process(_delta: float) -> void:
 	var input := ParkourReceiveInput.of(self)
 	if input == null or not input.crouch_held:

@@ -28,9 +28,14 @@ extends UltraAbility
 @export var room_check_shape: Shape3D
 
 
+## Acts while moving.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourMoving
+
+
 func _component_physics_process(_delta: float) -> void:
 	var player := entity as UltraPlayer
-	if not current_state is ParkourMoving or player.movement.length() < 0.1:
+	if player.movement.length() < 0.1:
 		return
 	var velocity := UltraPlayer.to_vector3(player.velocity_h)
 	var speed := velocity.length()

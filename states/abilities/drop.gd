@@ -17,12 +17,12 @@ extends UltraAbility
 @export_range(0.0, 5.0, 0.05, "suffix:m/s") var push_speed := 1.5
 
 
+## Acts in the hang: hanging, clinging and settling after a hard catch.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourHanging or state is ParkourClinging or state is ParkourHangingRecovering
+
+
 func _component_physics_process(_delta: float) -> void:
-	var state := current_state
-	if not (
-		state is ParkourHanging or state is ParkourClinging or state is ParkourHangingRecovering
-	):
-		return
 	var player := entity as UltraPlayer
 	var input := ParkourReceiveInput.of(self)
 	if player == null or input == null:

@@ -5,15 +5,17 @@ extends UltraAbility
 ## Jumps: a jump press while on the ground (Default, Moving, Stepping, Grinding) → Jumping.
 
 
-func _component_physics_process(_delta: float) -> void:
-	var input := ParkourReceiveInput.of(self)
-	if input == null or not input.jump_pressed:
-		return
-	var state := current_state
-	if (
+## Acts on the ground: standing, moving, stepping, grinding.
+func _acts_in(state: UltraState) -> bool:
+	return (
 		state is ParkourDefault
 		or state is ParkourMoving
 		or state is ParkourStepping
 		or state is ParkourGrinding
-	):
+	)
+
+
+func _component_physics_process(_delta: float) -> void:
+	var input := ParkourReceiveInput.of(self)
+	if input != null and input.jump_pressed:
 		queue_state_switch(ParkourJumping, QueuePolicy.OVERWRITE)

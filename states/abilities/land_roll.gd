@@ -7,7 +7,8 @@ extends UltraAbility
 ## faster than its critical vertical speed (the one that would end in LandingHarshly) →
 ## Rolling instead.
 ##
-## The grace forgives a press a little before the touch-down. The roll button is the
+## The grace forgives a press a little before the touch-down; it ends when the player leaves
+## the fall and its landing. The roll button is the
 ## [code]roll[/code] action ([constant UltraInputActions.ROLL]); it is ignored while the
 ## ReceiveInput ability is disabled.
 
@@ -19,10 +20,20 @@ extends UltraAbility
 var time_left := -1.0
 
 
+## Acts while falling and in the landing contact.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourFalling or state is ParkourLandingContact
+
+
+## Leaving the fall and its landing ends the grace.
+func _acting_changed(now_acting: bool) -> void:
+	if not now_acting:
+		time_left = -1.0
+
+
 func _component_physics_process(delta: float) -> void:
 	var state := current_state
-	var in_air := state is ParkourFalling or state is ParkourLandingContact
-	if in_air and _roll_pressed():
+	if _roll_pressed():
 		time_left = max_duration_after_input
 	if time_left < 0.0:
 		return

@@ -6,6 +6,11 @@ extends UltraAbility
 ## excessive → LandingSoftly.
 
 
+## Acts in the landing contact.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourLandingContact
+
+
 func _component_physics_process(_delta: float) -> void:
 	var input := ParkourReceiveInput.of(self)
 	var contact := current_state as ParkourLandingContact

@@ -9,7 +9,12 @@ extends UltraAbility
 @export_range(0.0, 1.0, 0.01) var dead_zone := 0.1
 
 
+## Acts while standing.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourDefault
+
+
 func _component_physics_process(_delta: float) -> void:
 	var player := entity as UltraPlayer
-	if current_state is ParkourDefault and player.movement.length() > dead_zone:
+	if player.movement.length() > dead_zone:
 		queue_state_switch(ParkourMoving)

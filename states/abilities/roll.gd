@@ -20,6 +20,18 @@ var time_since_press := INF
 var _was_pressed := false
 
 
+## Acts in every state that crouches.
+func _acts_in(state: UltraState) -> bool:
+	return UltraCrouchingHelper.find_on(state) != null
+
+
+## A crouch starts with no tap counted; forward held from before it is not a tap.
+func _acting_changed(now_acting: bool) -> void:
+	time_since_press = INF
+	var player := entity as UltraPlayer
+	_was_pressed = now_acting and player != null and player.movement.y > press_threshold
+
+
 func _component_physics_process(delta: float) -> void:
 	var player := entity as UltraPlayer
 	if player == null:
@@ -28,9 +40,6 @@ func _component_physics_process(delta: float) -> void:
 	var pressed := player.movement.y > press_threshold
 	var just_pressed := pressed and not _was_pressed
 	_was_pressed = pressed
-	if UltraCrouchingHelper.find_on(current_state) == null:
-		time_since_press = INF
-		return
 	if not just_pressed:
 		return
 	if time_since_press <= max_double_tap_delay:

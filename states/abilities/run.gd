@@ -8,6 +8,11 @@ extends UltraAbility
 var _moving: ParkourMoving
 
 
+## Acts while moving (the only state that runs).
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourMoving
+
+
 func _component_physics_process(_delta: float) -> void:
 	var moving := _find_moving()
 	var input := ParkourReceiveInput.of(self)

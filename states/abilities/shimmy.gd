@@ -32,10 +32,12 @@ extends UltraAbility
 @export_range(0.0, 1.0, 0.01, "suffix:m") var body_ray_length := 0.4
 
 
+## Acts in the hang: hanging and clinging.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourHanging or state is ParkourClinging
+
+
 func _component_physics_process(delta: float) -> void:
-	var state := current_state
-	if not (state is ParkourHanging or state is ParkourClinging):
-		return
 	var player := entity as UltraPlayer
 	if player == null or ledge_data == null or absf(player.movement.x) < min_input:
 		return

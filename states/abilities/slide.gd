@@ -11,9 +11,14 @@ extends UltraAbility
 @export_range(0.0, 20.0, 0.05, "or_greater", "suffix:m/s") var min_speed := 3.0
 
 
+## Acts while moving.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourMoving
+
+
 func _component_physics_process(_delta: float) -> void:
 	var player := entity as UltraPlayer
-	if player == null or not current_state is ParkourMoving:
+	if player == null:
 		return
 	var input := ParkourReceiveInput.of(self)
 	if input == null or not input.is_enabled():

@@ -34,14 +34,14 @@ const RISE_PIECES := 3
 @export_range(0.0, 2.0, 0.01, "suffix:m") var check_height := 1.3
 
 
+## Acts in a jump.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourJumping
+
+
 func _component_physics_process(_delta: float) -> void:
 	var player := entity as UltraPlayer
-	if (
-		player == null
-		or vault_data == null
-		or not current_state is ParkourJumping
-		or player.movement.y < min_forward_input
-	):
+	if player == null or vault_data == null or player.movement.y < min_forward_input:
 		return
 	var left := find_hand(player, left_hand_rays)
 	if left == null:

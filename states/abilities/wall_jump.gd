@@ -32,6 +32,11 @@ extends UltraAbility
 @export_range(0.0, 1.0, 0.01) var min_back_input := 0.5
 
 
+## Acts on the wall (clinging) and in the air (jumping, falling).
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourClinging or state is ParkourJumping or state is ParkourFalling
+
+
 func _component_physics_process(_delta: float) -> void:
 	var input := ParkourReceiveInput.of(self)
 	if input == null or not input.jump_pressed or ledge_data == null:
@@ -44,8 +49,6 @@ func _component_physics_process(_delta: float) -> void:
 		if player.movement.y >= min_forward_input or player.movement.y <= -min_back_input:
 			return
 		queue_state_switch(ParkourWallJumping, QueuePolicy.OVERWRITE)
-		return
-	if not (state is ParkourJumping or state is ParkourFalling):
 		return
 	var wall := find_wall(player)
 	if wall == null:

@@ -124,6 +124,11 @@ func _time_parts() -> void:
 	for index in helpers.size():
 		_keep("helper_%s" % String(helpers[index].name).to_snake_case(), _time(_helper.bind(index)))
 	_keep("abilities_dispatch_total", _time(_dispatch_abilities))
+	var abilities := _server.get_enabled_abilities(_players[0])
+	for index in abilities.size():
+		if abilities[index].is_acting():
+			var ability_name := String(abilities[index].name).to_snake_case()
+			_keep("ability_%s" % ability_name, _time(_ability.bind(abilities[index])))
 	_keep("move_and_slide", _time(_move))
 	_keep("reference_raw_intersect_ray", _time(_raw_ray))
 	_keep("cast_ray", _time(_cast_ray))
@@ -212,9 +217,15 @@ func _move(player: ParkourPlayer) -> void:
 	player.global_transform = before
 
 
+# One ability of the first player (the same work for every player's turn in _time).
+func _ability(_player: ParkourPlayer, ability: UltraAbility) -> void:
+	ability.dispatch(UltraComponent.Event.PHYSICS_PROCESS, DELTA)
+
+
 func _dispatch_abilities(player: ParkourPlayer) -> void:
 	for ability in _server.get_enabled_abilities(player):
-		ability.dispatch(UltraComponent.Event.PHYSICS_PROCESS, DELTA)
+		if ability.is_acting():
+			ability.dispatch(UltraComponent.Event.PHYSICS_PROCESS, DELTA)
 
 
 func _raw_ray(player: ParkourPlayer) -> void:

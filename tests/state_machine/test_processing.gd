@@ -152,3 +152,91 @@ func test_a_state_look_up_does_not_hide_an_ability_of_the_same_script() -> void:
 	assert_true(a.can(RecordingAbility))
 	assert_eq(a.get_ability(UltraComponent), jump, "the first ability, not the first state")
 	assert_eq(a.get_state(UltraComponent), a, "the first state")
+
+
+## An ability that acts only in OtherState (C), counting its frames and logging its changes.
+class InCOnlyAbility:
+	extends UltraAbility
+	var physics_frames := 0
+	var changes: Array[bool] = []
+
+	func _acts_in(state: UltraState) -> bool:
+		return state is OtherState
+
+	func _acting_changed(now_acting: bool) -> void:
+		changes.append(now_acting)
+
+	func _component_physics_process(_delta: float) -> void:
+		physics_frames += 1
+
+
+## An ability acting in every state that queues a switch to C on its first frame.
+class SwitchToCAbility:
+	extends UltraAbility
+	var queued := false
+
+	func _component_physics_process(_delta: float) -> void:
+		if not queued:
+			queued = true
+			queue_state_switch(OtherState)
+
+
+func _in_c_only(enabled: bool = true) -> InCOnlyAbility:
+	var ability := InCOnlyAbility.new()
+	ability.name = "InCOnly"
+	ability.enabled_on_start = enabled
+	entity.add_child(ability)
+	return ability
+
+
+func test_an_ability_is_not_processed_outside_the_states_it_acts_in() -> void:
+	_build(func() -> void: _in_c_only())
+	var only := a.get_ability(InCOnlyAbility) as InCOnlyAbility
+	await step_physics(3)
+	assert_true(only.is_enabled(), "enabled")
+	assert_false(only.is_acting(), "A is not a state it acts in")
+	assert_false(only.is_physics_processing(), "so the engine does not call it")
+	assert_eq(only.physics_frames, 0)
+	StateMachine.switch_state(entity, c)
+	assert_true(only.is_acting() and only.is_physics_processing(), "C: it acts")
+	await step_physics(2)
+	assert_eq(only.physics_frames, 2, "one call per frame in C")
+	StateMachine.switch_state(entity, a)
+	await step_physics(2)
+	assert_false(only.is_physics_processing())
+	assert_eq(only.physics_frames, 2, "no calls after leaving C")
+	assert_eq(only.changes, [false, true, false] as Array[bool], "told of each change")
+
+
+func test_an_ability_enabled_in_a_state_it_ignores_waits_for_one_it_acts_in() -> void:
+	_build(func() -> void: _in_c_only(false))
+	var only := a.get_ability(InCOnlyAbility) as InCOnlyAbility
+	await step_physics(1)
+	assert_false(only.is_acting(), "disabled: not acting")
+	jump.enable_ability(only)
+	assert_false(only.is_acting(), "enabled in A: still not acting")
+	await step_physics(2)
+	assert_eq(only.physics_frames, 0)
+	StateMachine.switch_state(entity, c)
+	await step_physics(1)
+	assert_eq(only.physics_frames, 1)
+	jump.disable_ability(only)
+	assert_false(only.is_acting(), "disabled in C: not acting")
+
+
+func test_a_queued_switch_reaches_the_abilities_with_the_next_frame() -> void:
+	var switcher := SwitchToCAbility.new()
+	switcher.name = "Switcher"
+	switcher.enabled_on_start = true
+	_build(
+		func() -> void:
+			entity.add_child(switcher)
+			_in_c_only()
+	)
+	var only := a.get_ability(InCOnlyAbility) as InCOnlyAbility
+	await step_physics(1)
+	assert_true(switcher.queued, "the switch to C was queued in the first frame")
+	assert_eq(StateMachine.get_current_state(entity), c, "and applied at the frame's end")
+	assert_eq(only.physics_frames, 0, "the frame was A's for every ability")
+	await step_physics(1)
+	assert_eq(only.physics_frames, 1, "the next frame is C's")

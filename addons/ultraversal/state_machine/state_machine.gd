@@ -453,6 +453,9 @@ func _do_switch(record: EntityRecord, target: UltraState, initiator: Object) -> 
 	record.current_state = target
 	target.process_mode = Node.PROCESS_MODE_INHERIT
 	target.dispatch(UltraComponent.Event.ENTER)
+	for ability in record.abilities:
+		if record.enabled.has(ability):
+			ability._set_acting(ability._acts_in(target))
 	record.switch_phase = _SWITCH_IDLE
 	record.current_switch = null
 	record.last_switch = switch
@@ -490,6 +493,8 @@ func _set_enabled(record: EntityRecord, ability: UltraAbility, enable: bool) -> 
 	record.abilities_version += 1
 	if enable:
 		record.enabled[ability] = true
+		if record.current_state != null:
+			ability._set_acting(ability._acts_in(record.current_state))
 		ability.process_mode = Node.PROCESS_MODE_INHERIT
 		ability.dispatch(UltraComponent.Event.ENABLED)
 		_log(record, "enabled %s" % ability.name)

@@ -19,8 +19,9 @@ extends Node
 ## frame only when its script overrides [method _component_process]
 ## ([method _component_physics_process]) or a hook waits for that event, and a helper is hooked
 ## only into the slots its script fills in ([method processes_event],
-## [method UltraComponentHelper.fills_slot]). A dozen abilities that each check one condition
-## per physics frame cost no idle process calls.
+## [method UltraComponentHelper.fills_slot]), and an ability only in the states it acts in
+## ([method UltraAbility._acts_in]). A dozen abilities that each check one condition per physics
+## frame cost no idle process calls.
 ## [br][br]Components are [code]@tool[/code] so that a wrong tree shows a warning in the editor; the
 ## base class keeps every handler from running in the editor, so a subclass may be
 ## [code]@tool[/code] too without guarding its own code.
@@ -247,12 +248,18 @@ func _detach_helper(helper: UltraComponentHelper) -> void:
 func _update_processing() -> void:
 	if not is_node_ready() or Engine.is_editor_hint() or _server == null or _entity == null:
 		return
-	set_process(processes_event(false))
-	set_physics_process(processes_event(true))
+	var wanted := _wants_processing()
+	set_process(wanted and processes_event(false))
+	set_physics_process(wanted and processes_event(true))
 	var physics := Event.PHYSICS_PROCESS * 2
 	_physics_hooked = (
 		not (_hooks[physics].is_empty() and _hooks[physics + 1].is_empty()) or _extends_handle()
 	)
+
+
+# Whether the component may be processed at all now (an ability: only in the states it acts in).
+func _wants_processing() -> bool:
+	return true
 
 
 # Whether this component's script extends _handle() beyond the framework's own classes (then
