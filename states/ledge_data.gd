@@ -38,6 +38,13 @@ extends Resource
 	set(value):
 		grip_inset = value
 		emit_changed()
+@export_group("Shimmy")
+## How far the hands' centre moves along the edge while the two hands take one turn each
+## (hand over hand: one slides ahead while the other holds), metres; 0 slides both together.
+@export_range(0.0, 1.0, 0.01, "suffix:m") var shimmy_stride := 0.3:
+	set(value):
+		shimmy_stride = value
+		emit_changed()
 @export_group("Release")
 ## How long after a drop or a wall jump the same ledge (the same collider) cannot be caught,
 ## seconds.
@@ -69,6 +76,13 @@ var hang_floor := -INF
 ## Whether the climb up ends crouched (the room on top is too low to stand).
 var climb_crouched := false
 
+## How far the left hand is ahead of its place at the catch, along [member edge_direction] and
+## relative to the hands' centre, metres; the right hand is as far the other way.
+var left_hand_offset := 0.0
+## The hand that slides on the next shimmy step: −1 the left, +1 the right, 0 none yet (the
+## leading hand starts).
+var moving_hand := 0
+
 ## The collider last let go of ([method release]); the window keeps it from being caught.
 var released_collider_id := 0
 ## The physics frame of the last release.
@@ -88,6 +102,8 @@ func set_hands(left: Vector3, right: Vector3, normal: Vector3) -> void:
 	left_hand_point = left
 	right_hand_point = right
 	top_height = maxf(left.y, right.y)
+	left_hand_offset = 0.0
+	moving_hand = 0
 
 
 ## The point between the two hands (global).
@@ -110,12 +126,55 @@ func facing_yaw() -> float:
 	return yaw_facing(wall_normal)
 
 
-## Slides both hands [param distance] metres along the edge (positive: right).
+## Moves the hands' centre [param distance] metres along the edge (positive: right), hand over
+## hand ([method next_hand_turn]): the sliding hand moves twice as far, the other holds.
 func move_along(distance: float) -> void:
 	if not is_finite(distance):
 		return
-	left_hand_point += edge_direction * distance
-	right_hand_point += edge_direction * distance
+	var before := left_hand_offset
+	var turn := next_hand_turn(left_hand_offset, moving_hand, distance, shimmy_stride)
+	left_hand_offset = turn.x
+	moving_hand = int(turn.y)
+	var shift := left_hand_offset - before
+	left_hand_point += edge_direction * (distance + shift)
+	right_hand_point += edge_direction * (distance - shift)
+
+
+## One shimmy step of the hands' centre, [param distance] metres along the edge, hand over hand:
+## returns the left hand's new offset from its place (x; the right hand's is its negative) and
+## the hand that slides next (y: −1 left, +1 right). The sliding hand moves ahead relative to
+## the centre as fast as the centre moves (so twice as fast in the world) and the holding hand
+## falls behind as fast (it stays put); when the sliding one is [param stride] / 4 ahead in the
+## direction of travel, they swap. The leading hand slides first. The centre, and so the body,
+## moves evenly.
+## [codeblock]
+## offset ahead of the centre  +stride/4 ┤   /\      /\        (the two hands take turns:
+##                                    0 ┤  /  \    /  \         while one rises the other
+##                            −stride/4 ┤ /    \  /    \        falls, and holds in the world)
+## [/codeblock]
+static func next_hand_turn(
+	left_offset: float, moving: int, distance: float, stride: float
+) -> Vector2:
+	if stride <= 0.0 or distance == 0.0 or not is_finite(distance):
+		return Vector2(left_offset, moving)
+	var limit := stride * 0.25
+	var side := signf(distance)
+	if moving == 0:
+		moving = 1 if side > 0.0 else -1
+	var left := left_offset
+	var remaining := absf(distance)
+	# A turn covers at least stride / 4 of the distance: a few rounds at most per frame.
+	for _i in 64:
+		if remaining <= 0.0:
+			break
+		var ahead := (left if moving < 0 else -left) * side
+		var room := limit - ahead
+		var take := minf(maxf(room, 0.0), remaining)
+		left += take * side * (1.0 if moving < 0 else -1.0)
+		remaining -= take
+		if take >= room:
+			moving = -moving
+	return Vector2(left, moving)
 
 
 ## Lets go of the ledge now: the no-catch window starts for its collider.

@@ -3,8 +3,8 @@
 class_name ParkourShimmy
 extends UltraAbility
 ## Shimmies along the ledge [3.3] (design: docs/DESIGN.md, "Ledges and walls"): while Hanging or
-## Clinging, sideways input slides the hands along the edge at [member speed] (the state places
-## the body under them).
+## Clinging, sideways input moves the hands along the edge at [member speed], hand over hand
+## ([method ParkourLedgeData.move_along]; the state places the body under them).
 ##
 ## Before each step, rays ahead of the leading hand check the way: [code]shimmy/top[/code] (down
 ## onto the top just ahead of the hand: it must find the top within

@@ -14,12 +14,16 @@ const FOOT_TOLERANCE := 0.03
 var frame_casts: Array[UltraCastRecord] = []
 ## Skeleton updates with a non-finite bone since the spawn (checked after every test).
 var non_finite_bone_updates := 0
+## The edge points (left, right) when the skeleton last updated: the pose it made aims at them
+## (a physics frame's new points reach the pose at that frame's skeleton update).
+var posed_grips: Array[Vector3] = [Vector3.INF, Vector3.INF]
 
 
 func before_each() -> void:
 	super()
 	frame_casts.clear()
 	non_finite_bone_updates = 0
+	posed_grips = [Vector3.INF, Vector3.INF]
 
 
 func after_each() -> void:
@@ -29,6 +33,9 @@ func after_each() -> void:
 
 func _capture_extremities(skeleton: Skeleton3D) -> void:
 	super(skeleton)
+	var data := ledge()
+	if data != null:
+		posed_grips = [data.left_hand_point, data.right_hand_point]
 	for bone in skeleton.get_bone_count():
 		var pose := skeleton.get_bone_global_pose(bone)
 		if not (pose.origin.is_finite() and pose.basis.x.is_finite() and pose.basis.y.is_finite()):
@@ -95,18 +102,18 @@ func jump_and_catch(max_frames: int = 90, forward := true) -> bool:
 	return caught
 
 
-## Asserts the hands (wrists) are on the edge's points within [constant HAND_TOLERANCE].
+## Asserts the hands (wrists) are on the edge's points within [constant HAND_TOLERANCE]: the
+## points the last pose was made for ([member posed_grips]).
 func assert_hands_on_edge(message: String = "") -> void:
-	var data := ledge()
 	assert_lt(
-		hands[0].distance_to(data.left_hand_point),
+		hands[0].distance_to(posed_grips[0]),
 		HAND_TOLERANCE,
-		_join(message, "left hand %s on the edge %s" % [hands[0], data.left_hand_point])
+		_join(message, "left hand %s on the edge %s" % [hands[0], posed_grips[0]])
 	)
 	assert_lt(
-		hands[1].distance_to(data.right_hand_point),
+		hands[1].distance_to(posed_grips[1]),
 		HAND_TOLERANCE,
-		_join(message, "right hand %s on the edge %s" % [hands[1], data.right_hand_point])
+		_join(message, "right hand %s on the edge %s" % [hands[1], posed_grips[1]])
 	)
 
 

@@ -94,6 +94,59 @@ func test_shimmies_along_the_edge_with_the_hands_on_it() -> void:
 	assert_no_engine_errors()
 
 
+func test_the_shimmy_goes_hand_over_hand() -> void:
+	level.add_floor()
+	add_wall(SLAB_TOP, FACE_Z, 8.0)
+	await spawn(Vector3.ZERO)
+	await catch_and_settle()
+	var data := ledge()
+	var last: Array[Vector3] = [data.left_hand_point, data.right_hand_point]
+	var moved_by_frame: Array[int] = []
+	hold(&"move_right")
+	for i in 60:
+		await step_physics()
+		var now: Array[Vector3] = [data.left_hand_point, data.right_hand_point]
+		var left_moved := now[0].distance_to(last[0]) > 1e-4
+		var right_moved := now[1].distance_to(last[1]) > 1e-4
+		if i > 0:
+			assert_true(left_moved or right_moved, "frame %d: a hand slides" % i)
+		if left_moved != right_moved:
+			moved_by_frame.append(0 if left_moved else 1)
+		last = now
+	release_all()
+	assert_eq(moved_by_frame[0], 1, "the leading (right) hand goes first")
+	var turns := 0
+	for i in range(1, moved_by_frame.size()):
+		if moved_by_frame[i] != moved_by_frame[i - 1]:
+			turns += 1
+	# 0.7 m/s for a second with a 0.3 m stride: the hands swap every 0.15 m (the first after 0.075).
+	assert_between(turns, 3, 5, "the hands took turns: %s" % [moved_by_frame])
+	var spacing := data.right_hand_point.distance_to(data.left_hand_point)
+	var half := data.hand_half_spacing
+	var quarter := data.shimmy_stride * 0.25
+	assert_between(spacing, 2.0 * (half - quarter) - 0.001, 2.0 * (half + quarter) + 0.001)
+	assert_no_engine_errors()
+
+
+func test_hand_turns_follow_the_stride() -> void:
+	# The leading hand (right, going right) slides first: the left one falls behind.
+	var turn := ParkourLedgeData.next_hand_turn(0.0, 0, 0.05, 0.3)
+	assert_almost_eq(turn.x, -0.05, 1e-6, "the left hand holds: 5 cm behind the centre")
+	assert_eq(int(turn.y), 1, "the right hand still slides")
+	turn = ParkourLedgeData.next_hand_turn(-0.05, 1, 0.05, 0.3)
+	assert_almost_eq(turn.x, -0.05, 1e-6, "past stride / 4 (7.5 cm) it swaps, then slides back")
+	assert_eq(int(turn.y), -1, "now the left hand slides")
+	turn = ParkourLedgeData.next_hand_turn(0.0, 0, -0.05, 0.3)
+	assert_almost_eq(turn.x, -0.05, 1e-6, "going left the left hand leads")
+	assert_eq(int(turn.y), -1)
+	turn = ParkourLedgeData.next_hand_turn(0.02, -1, 0.0, 0.3)
+	assert_eq(turn, Vector2(0.02, -1), "no step, no change")
+	turn = ParkourLedgeData.next_hand_turn(0.02, -1, 0.05, 0.0)
+	assert_eq(turn, Vector2(0.02, -1), "no stride: both hands slide together")
+	turn = ParkourLedgeData.next_hand_turn(0.0, 0, 10.0, 0.3)
+	assert_between(turn.x, -0.0751, 0.0751, "a long step still keeps the hands within stride / 4")
+
+
 func test_the_shimmy_stops_at_the_ledge_end() -> void:
 	level.add_floor()
 	add_wall(SLAB_TOP, FACE_Z, 2.0)
