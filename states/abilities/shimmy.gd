@@ -3,8 +3,8 @@
 class_name ParkourShimmy
 extends UltraAbility
 ## Shimmies along the ledge [3.3] (design: docs/DESIGN.md, "Ledges and walls"): while Hanging or
-## Clinging, sideways input slides the hands along the edge at [member speed] (the state places
-## the body under them).
+## Clinging, sideways input moves the hands along the edge at [member speed], hand over hand
+## ([method ParkourLedgeData.move_along]; the state places the body under them).
 ##
 ## Before each step, rays ahead of the leading hand check the way: [code]shimmy/top[/code] (down
 ## onto the top just ahead of the hand: it must find the top within
@@ -32,10 +32,12 @@ extends UltraAbility
 @export_range(0.0, 1.0, 0.01, "suffix:m") var body_ray_length := 0.4
 
 
+## Acts in the hang: hanging and clinging.
+func _acts_in(state: UltraState) -> bool:
+	return state is ParkourHanging or state is ParkourClinging
+
+
 func _component_physics_process(delta: float) -> void:
-	var state := current_state
-	if not (state is ParkourHanging or state is ParkourClinging):
-		return
 	var player := entity as UltraPlayer
 	if player == null or ledge_data == null or absf(player.movement.x) < min_input:
 		return
