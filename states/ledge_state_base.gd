@@ -11,7 +11,10 @@ extends ParkourState
 
 @export_group("Ledge")
 ## The resource the ledge abilities filled (the same one as theirs).
-@export var ledge_data: ParkourLedgeData
+@export var ledge_data: ParkourLedgeData:
+	set(value):
+		ledge_data = value
+		update_configuration_warnings()
 @export_group("Feet on the wall")
 ## Height above the hanging feet of the rays that look for the wall under the ledge, metres.
 @export_range(0.0, 1.5, 0.01, "suffix:m") var brace_height := 0.45

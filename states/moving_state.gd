@@ -24,9 +24,15 @@ const PHASE_NAMES: PackedStringArray = ["STARTING", "MOVING", "TURNING_AROUND", 
 
 @export_group("Configurations")
 ## The walk: speeds and steps.
-@export var walk_configuration: ParkourMovementConfiguration
+@export var walk_configuration: ParkourMovementConfiguration:
+	set(value):
+		walk_configuration = value
+		update_configuration_warnings()
 ## The run: speeds and steps.
-@export var run_configuration: ParkourMovementConfiguration
+@export var run_configuration: ParkourMovementConfiguration:
+	set(value):
+		run_configuration = value
+		update_configuration_warnings()
 ## Whether the run configuration may be used (the Run ability sets it while run is held).
 @export var allow_running := false
 @export_group("Stopping")
@@ -262,3 +268,19 @@ func get_debug_text() -> Array[String]:
 
 func _required_helpers() -> Array[Script]:
 	return [UltraAnimatorHelper, UltraPhysicsHelper, UltraUsesGaitStateHelper, UltraGaitHelper]
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := super()
+	if walk_configuration == null and run_configuration == null:
+		warnings.append("Set Walk Configuration: without a movement configuration it cannot move.")
+	var entity_node := UltraEntity.find_above(self)
+	if (
+		run_configuration == null
+		and entity_node != null
+		and entity_node.find_children("*", "Node", true, false).any(
+			func(node: Node) -> bool: return node is ParkourRun
+		)
+	):
+		warnings.append("The player has a Run ability: set Run Configuration (else running walks).")
+	return warnings

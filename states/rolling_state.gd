@@ -19,7 +19,10 @@ extends ParkourState
 
 @export_group("Roll")
 ## The speed along the body's direction, m/s, over the roll's progress (x 0 → 1).
-@export var speed_curve: Curve
+@export var speed_curve: Curve:
+	set(value):
+		speed_curve = value
+		update_configuration_warnings()
 ## The view's pitch in degrees over the roll's progress (x 0 → 1); −360 at the end is a full
 ## forward turn.
 @export var look_y_angle_curve: Curve
@@ -91,3 +94,10 @@ func get_debug_text() -> Array[String]:
 
 func _required_helpers() -> Array[Script]:
 	return [UltraAnimatorHelper, UltraPhysicsHelper, UltraTimeDurationHelper]
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := super()
+	if speed_curve == null:
+		warnings.append("Set Speed Curve: without it the roll does not move.")
+	return warnings

@@ -14,11 +14,20 @@ extends ParkourState
 
 @export_group("Step")
 ## The target positions the detector found (shared with the ParkourDetectStep ability).
-@export var stepping_data: ParkourSteppingData
+@export var stepping_data: ParkourSteppingData:
+	set(value):
+		stepping_data = value
+		update_configuration_warnings()
 ## The walk configuration (its top speed sets the slowest step).
-@export var walk_configuration: ParkourMovementConfiguration
+@export var walk_configuration: ParkourMovementConfiguration:
+	set(value):
+		walk_configuration = value
+		update_configuration_warnings()
 ## The run configuration (its top speed sets the fastest step).
-@export var run_configuration: ParkourMovementConfiguration
+@export var run_configuration: ParkourMovementConfiguration:
+	set(value):
+		run_configuration = value
+		update_configuration_warnings()
 ## The step's duration at run speed (x) and at walk speed (y), seconds.
 @export var duration_range := Vector2(0.18, 0.32)
 ## The body's progress along the path over the step's progress (both 0 → 1).
@@ -114,3 +123,16 @@ func get_debug_text() -> Array[String]:
 
 func _required_helpers() -> Array[Script]:
 	return [UltraAnimatorHelper, UltraTimeDurationHelper, UltraUsesGaitStateHelper, UltraGaitHelper]
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := super()
+	if stepping_data == null:
+		warnings.append(
+			"Set Stepping Data: the same resource as the DetectStep ability's (the step's target)."
+		)
+	if walk_configuration == null or run_configuration == null:
+		warnings.append(
+			"Set Walk and Run Configuration: their top speeds set the slowest and fastest step."
+		)
+	return warnings

@@ -17,7 +17,10 @@ extends ParkourState
 
 @export_group("Vault")
 ## The resource the Vault ability filled (the same one).
-@export var vault_data: ParkourVaultData
+@export var vault_data: ParkourVaultData:
+	set(value):
+		vault_data = value
+		update_configuration_warnings()
 @export_group("Path")
 ## How far the body reaches ahead of its origin, metres (its collider's radius plus the hand
 ## rays' spacing, as the hands may be that far beyond the near edge): the rise ends where this

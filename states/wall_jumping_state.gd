@@ -14,7 +14,10 @@ extends ParkourAirState
 
 @export_group("Wall jump")
 ## The resource the WallJump ability filled (its wall normal and collider).
-@export var ledge_data: ParkourLedgeData
+@export var ledge_data: ParkourLedgeData:
+	set(value):
+		ledge_data = value
+		update_configuration_warnings()
 ## Speed away from the wall, m/s.
 @export_range(0.0, 20.0, 0.05, "or_greater", "suffix:m/s") var push_speed := 3.5
 ## The vertical velocity at the push, m/s.

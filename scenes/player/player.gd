@@ -1,3 +1,4 @@
+@tool
 @icon("res://addons/ultraversal/icons/player.svg")
 class_name ParkourPlayer
 extends UltraPlayer
@@ -11,16 +12,28 @@ extends UltraPlayer
 
 @export_group("Model")
 ## The mannequin: its slots move the colliders, its head carries the first-person camera.
-@export var player_model: UltraPlayerModel
+@export var player_model: UltraPlayerModel:
+	set(value):
+		player_model = value
+		update_configuration_warnings()
 @export_group("Cameras")
 ## The camera at the eyes (the head animator moves it).
-@export var first_person_camera: Camera3D
+@export var first_person_camera: Camera3D:
+	set(value):
+		first_person_camera = value
+		update_configuration_warnings()
 ## The orbit camera of the third-person view.
-@export var third_person_camera: Camera3D
+@export var third_person_camera: Camera3D:
+	set(value):
+		third_person_camera = value
+		update_configuration_warnings()
 ## Whether the third-person view is on.
 @export var third_person := false:
 	set(value):
 		third_person = value
+		if Engine.is_editor_hint():
+			update_configuration_warnings()
+			return
 		_apply_view()
 ## The orbit camera's distance from the head, metres.
 @export_range(0.5, 10.0, 0.1, "suffix:m") var orbit_distance := 3.2
@@ -41,6 +54,9 @@ var _body_slots := {}
 
 func _ready() -> void:
 	super()
+	if Engine.is_editor_hint():
+		set_process(false)
+		return
 	UltraInputActions.ensure_registered()
 	if player_model != null:
 		player_model.slots_updated.connect(_publish_slots)
@@ -72,6 +88,22 @@ func hud_text() -> String:
 			"third-person" if third_person else "first-person"
 		]
 	)
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := super()
+	if player_model == null:
+		(
+			warnings
+			. append(
+				"Set Player Model (Model): its slots move the colliders and its head carries the camera."
+			)
+		)
+	if first_person_camera == null:
+		warnings.append("Set First Person Camera (Cameras): the camera at the eyes.")
+	if third_person_camera == null and third_person:
+		warnings.append("Third Person is on but Third Person Camera (Cameras) is not set.")
+	return warnings
 
 
 func _publish_slots() -> void:

@@ -23,7 +23,10 @@ extends UltraAbility
 
 @export_group("Ledge")
 ## Where the found ledge goes (the ledge states read the same resource).
-@export var ledge_data: ParkourLedgeData
+@export var ledge_data: ParkourLedgeData:
+	set(value):
+		ledge_data = value
+		update_configuration_warnings()
 @export_group("Wall")
 ## Height of the lowest forward ray above the feet, metres (the waist).
 @export_range(0.0, 3.0, 0.01, "suffix:m") var wall_ray_bottom := 0.9
@@ -54,7 +57,10 @@ extends UltraAbility
 @export_range(0.0, 0.5, 0.01, "suffix:m") var max_top_difference := 0.1
 @export_group("Room")
 ## The sphere that must fit just above the edge for the hands.
-@export var hands_room_shape: Shape3D
+@export var hands_room_shape: Shape3D:
+	set(value):
+		hands_room_shape = value
+		update_configuration_warnings()
 ## Height of the sphere's centre above the top, metres.
 @export_range(0.0, 0.5, 0.01, "suffix:m") var hands_room_height := 0.14
 @export_group("Approach")
@@ -218,7 +224,7 @@ func _going_for(player: UltraPlayer, normal: Vector3) -> bool:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super()
+	var warnings := super() + ParkourAbilityWarnings.of(self, false, [ParkourCatchingLedge])
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the resource the ledge states read the ledge from.")
 	if hands_room_shape == null:

@@ -15,7 +15,10 @@ extends UltraAbility
 
 @export_group("Ledge")
 ## The resource the ledge states read (the same one).
-@export var ledge_data: ParkourLedgeData
+@export var ledge_data: ParkourLedgeData:
+	set(value):
+		ledge_data = value
+		update_configuration_warnings()
 @export_group("Input")
 ## The least forward input (movement y) that asks for a climb.
 @export_range(0.0, 1.0, 0.01) var min_forward_input := 0.5
@@ -23,9 +26,15 @@ extends UltraAbility
 @export_range(0.0, 2.0, 0.01, "suffix:s") var hold_duration := 0.25
 @export_group("Room")
 ## The body standing on the top (a capsule, its bottom at the feet).
-@export var standing_shape: Shape3D
+@export var standing_shape: Shape3D:
+	set(value):
+		standing_shape = value
+		update_configuration_warnings()
 ## The body crouched on the top.
-@export var crouched_shape: Shape3D
+@export var crouched_shape: Shape3D:
+	set(value):
+		crouched_shape = value
+		update_configuration_warnings()
 ## How far onto the top the room is checked, metres, when the player has no climbing state
 ## (otherwise the state's own [member ParkourClimbingUp.climb_forward]).
 @export_range(0.0, 1.5, 0.01, "suffix:m") var climb_forward := 0.45
@@ -99,7 +108,12 @@ static func bottom_to_center(shape: Shape3D) -> float:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super()
+	var warnings := (
+		super()
+		+ ParkourAbilityWarnings.of(
+			self, true, [ParkourClimbingUpMuscleUp, ParkourClimbingUpTopOut]
+		)
+	)
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the resource the ledge states read.")
 	if standing_shape == null and crouched_shape == null:

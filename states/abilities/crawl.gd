@@ -22,3 +22,7 @@ func _component_physics_process(_delta: float) -> void:
 	var input := ParkourReceiveInput.of(self)
 	if input != null and input.crouch_held and (state is ParkourDefault or state is ParkourMoving):
 		queue_state_switch(ParkourCrawling, QueuePolicy.OVERWRITE)
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, true, [ParkourCrawling])

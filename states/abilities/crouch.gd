@@ -17,3 +17,7 @@ func _component_physics_process(_delta: float) -> void:
 	var crouching := UltraCrouchingHelper.find_on(state)
 	if crouching != null:
 		crouching.hold_crouch()
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, true, [ParkourCrouching])

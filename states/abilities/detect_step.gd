@@ -13,7 +13,10 @@ extends UltraAbility
 
 @export_group("Detection")
 ## Where the found targets go (the Stepping state reads the same resource).
-@export var stepping_data: ParkourSteppingData
+@export var stepping_data: ParkourSteppingData:
+	set(value):
+		stepping_data = value
+		update_configuration_warnings()
 ## The lowest rise that makes a step, metres (lower ones are walked over).
 @export_range(0.0, 1.0, 0.01, "suffix:m") var min_step_height := 0.1
 ## The highest rise that makes a step, metres.
@@ -25,7 +28,10 @@ extends UltraAbility
 ## The steepest step top.
 @export_range(0.0, 89.0, 0.1, "radians_as_degrees") var max_surface_angle := deg_to_rad(30.0)
 ## The shape checked for room above the step's top (empty: no check).
-@export var room_check_shape: Shape3D
+@export var room_check_shape: Shape3D:
+	set(value):
+		room_check_shape = value
+		update_configuration_warnings()
 
 
 func _component_physics_process(_delta: float) -> void:
@@ -60,7 +66,9 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super()
+	var warnings := super() + ParkourAbilityWarnings.of(self, false, [ParkourStepping])
 	if stepping_data == null:
 		warnings.append("Set Stepping Data: the resource the Stepping state reads the target from.")
+	if room_check_shape == null:
+		warnings.append("Set Room Check Shape: without it the room above a step is not checked.")
 	return warnings

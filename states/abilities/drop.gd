@@ -9,7 +9,10 @@ extends UltraAbility
 
 @export_group("Ledge")
 ## The resource the ledge states read (the same one).
-@export var ledge_data: ParkourLedgeData
+@export var ledge_data: ParkourLedgeData:
+	set(value):
+		ledge_data = value
+		update_configuration_warnings()
 @export_group("Drop")
 ## The least backward input (−movement y) that, with jump, pushes away.
 @export_range(0.0, 1.0, 0.01) var min_back_input := 0.5
@@ -39,7 +42,7 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super()
+	var warnings := super() + ParkourAbilityWarnings.of(self, true, [ParkourFalling])
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the ledge to let go of (its no-catch window).")
 	return warnings

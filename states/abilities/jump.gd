@@ -17,3 +17,7 @@ func _component_physics_process(_delta: float) -> void:
 		or state is ParkourGrinding
 	):
 		queue_state_switch(ParkourJumping, QueuePolicy.OVERWRITE)
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, true, [ParkourJumping])

@@ -43,3 +43,7 @@ func _roll_pressed() -> bool:
 
 func _disabled() -> void:
 	time_left = -1.0
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, true, [ParkourRolling])

@@ -16,3 +16,7 @@ func _component_physics_process(_delta: float) -> void:
 		and not contact.is_y_velocity_excessive
 	):
 		queue_state_switch(ParkourLandingSoftly, QueuePolicy.OVERWRITE)
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, true, [ParkourLandingSoftly])

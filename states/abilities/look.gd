@@ -61,3 +61,7 @@ func _component_physics_process(delta: float) -> void:
 	)
 	if stick != Vector2.ZERO:
 		turn(-stick.x * stick_speed * delta, stick.y * stick_speed * delta)
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, false)

@@ -13,3 +13,7 @@ func _component_physics_process(_delta: float) -> void:
 	var player := entity as UltraPlayer
 	if current_state is ParkourDefault and player.movement.length() > dead_zone:
 		queue_state_switch(ParkourMoving)
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, false, [ParkourMoving])

@@ -43,3 +43,27 @@ func _disabled() -> void:
 	var player := entity as UltraPlayer
 	if player != null:
 		player.movement = Vector2.ZERO
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := super() + ParkourAbilityWarnings.of(self, false)
+	var entity_node := UltraEntity.find_above(self)
+	if entity_node == null:
+		return warnings
+	var earlier := PackedStringArray()
+	for node in entity_node.find_children("*", "Node", true, false):
+		if node == self:
+			break
+		if node is UltraAbility:
+			earlier.append(String(node.name))
+	if not earlier.is_empty():
+		warnings.append(
+			(
+				(
+					"Put ReceiveInput first among the abilities: %s run before it and see the last "
+					+ "frame's input."
+				)
+				% ", ".join(earlier)
+			)
+		)
+	return warnings

@@ -43,3 +43,7 @@ func _component_physics_process(delta: float) -> void:
 func _disabled() -> void:
 	time_since_press = INF
 	_was_pressed = false
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, false, [ParkourRolling])

@@ -25,3 +25,7 @@ func _find_moving() -> ParkourMoving:
 	if _moving == null:
 		_moving = get_state(ParkourMoving) as ParkourMoving
 	return _moving
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, true, [ParkourMoving])

@@ -15,7 +15,10 @@ extends UltraAbility
 
 @export_group("Ledge")
 ## The resource the ledge states read (the same one).
-@export var ledge_data: ParkourLedgeData
+@export var ledge_data: ParkourLedgeData:
+	set(value):
+		ledge_data = value
+		update_configuration_warnings()
 @export_group("Shimmy")
 ## How fast the hands slide along the edge, m/s.
 @export_range(0.0, 3.0, 0.01, "or_greater", "suffix:m/s") var speed := 0.7
@@ -77,7 +80,7 @@ func check_way(player: UltraPlayer, side: float, step: float) -> float:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super()
+	var warnings := super() + ParkourAbilityWarnings.of(self, false)
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the ledge whose hands the shimmy moves.")
 	return warnings

@@ -22,3 +22,7 @@ func _component_physics_process(_delta: float) -> void:
 		return
 	if player.velocity_h.length() >= min_speed:
 		queue_state_switch(ParkourSliding, QueuePolicy.OVERWRITE)
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, true, [ParkourSliding])

@@ -18,18 +18,30 @@ const RISE_PIECES := 3
 
 @export_group("Detection")
 ## Where the found hand positions go (the Vaulting state reads the same resource).
-@export var vault_data: ParkourVaultData
+@export var vault_data: ParkourVaultData:
+	set(value):
+		vault_data = value
+		update_configuration_warnings()
 ## The rays of the left hand, in the body's space (rays start inside a solid: hit from inside).
-@export var left_hand_rays: UltraRayArrayConfig
+@export var left_hand_rays: UltraRayArrayConfig:
+	set(value):
+		left_hand_rays = value
+		update_configuration_warnings()
 ## The rays of the right hand, in the body's space.
-@export var right_hand_rays: UltraRayArrayConfig
+@export var right_hand_rays: UltraRayArrayConfig:
+	set(value):
+		right_hand_rays = value
+		update_configuration_warnings()
 ## The steepest surface a hand is planted on.
 @export_range(0.0, 89.0, 0.1, "radians_as_degrees") var max_surface_steepness := deg_to_rad(30.0)
 ## The least forward input (movement y) that asks for a vault.
 @export_range(0.0, 1.0, 0.01) var min_forward_input := 0.5
 @export_group("Room")
 ## The sphere swept at the body and along the vault.
-@export var check_shape: Shape3D
+@export var check_shape: Shape3D:
+	set(value):
+		check_shape = value
+		update_configuration_warnings()
 ## Height of the checked sphere's centre above the feet, metres (the chest).
 @export_range(0.0, 2.0, 0.01, "suffix:m") var check_height := 1.3
 
@@ -114,7 +126,7 @@ func find_hand(player: UltraPlayer, rays: UltraRayArrayConfig) -> UltraCastRecor
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super()
+	var warnings := super() + ParkourAbilityWarnings.of(self, false, [ParkourVaulting])
 	if vault_data == null:
 		warnings.append("Set Vault Data: the resource the Vaulting state reads the hands from.")
 	if left_hand_rays == null or right_hand_rays == null:

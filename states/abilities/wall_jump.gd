@@ -17,7 +17,10 @@ extends UltraAbility
 
 @export_group("Ledge")
 ## Where the wall goes (the WallJumping state reads the same resource).
-@export var ledge_data: ParkourLedgeData
+@export var ledge_data: ParkourLedgeData:
+	set(value):
+		ledge_data = value
+		update_configuration_warnings()
 @export_group("Wall in the air")
 ## Height of the forward ray above the feet, metres.
 @export_range(0.0, 2.5, 0.01, "suffix:m") var wall_ray_height := 1.1
@@ -75,7 +78,7 @@ func find_wall(player: UltraPlayer) -> UltraCastRecord:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super()
+	var warnings := super() + ParkourAbilityWarnings.of(self, true, [ParkourWallJumping])
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the resource the WallJumping state reads the wall from.")
 	return warnings

@@ -1,3 +1,4 @@
+@tool
 class_name UltraDebugOverlay
 extends Control
 ## The debug overlay [2.6.4]: two panels built from a replay frame — live or played back.
@@ -10,7 +11,10 @@ extends Control
 ## [code]debug_draw[/code] (F4) draws the frame's casts, targets and colliders in the world.
 
 ## The recorder whose latest frame is shown live (none: call [method show_frame] yourself).
-@export var recorder: UltraReplayRecorder
+@export var recorder: UltraReplayRecorder:
+	set(value):
+		recorder = value
+		update_configuration_warnings()
 ## Whether the live frame is also drawn in the world ([UltraFrameDrawer]).
 @export var draw_live := false
 
@@ -23,7 +27,24 @@ var _main: RichTextLabel
 var _side: RichTextLabel
 
 
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := PackedStringArray()
+	if recorder == null:
+		(
+			warnings
+			. append(
+				(
+					"Set Recorder: the UltraReplayRecorder whose live frames are shown (without one, only "
+					+ "the frames given to show_frame() are)."
+				)
+			)
+		)
+	return warnings
+
+
 func _ready() -> void:
+	if Engine.is_editor_hint():
+		return
 	process_mode = Node.PROCESS_MODE_ALWAYS
 	mouse_filter = Control.MOUSE_FILTER_IGNORE
 	set_anchors_and_offsets_preset(Control.PRESET_FULL_RECT)
@@ -34,6 +55,8 @@ func _ready() -> void:
 
 
 func _unhandled_input(event: InputEvent) -> void:
+	if Engine.is_editor_hint():
+		return
 	if event.is_action_pressed(UltraInputActions.DEBUG_OVERLAY):
 		visible = not visible
 	elif event.is_action_pressed(UltraInputActions.DEBUG_DRAW):

@@ -11,7 +11,10 @@ extends UltraPlayerHelper
 ## frame-rate independent damping, and it never lags more than the hard threshold.
 
 ## The thresholds and smoothness (shared; per-player state stays on this node).
-@export var config: UltraNaturalBodyRotationConfig = UltraNaturalBodyRotationConfig.new()
+@export var config: UltraNaturalBodyRotationConfig = UltraNaturalBodyRotationConfig.new():
+	set(value):
+		config = value
+		update_configuration_warnings()
 
 ## The yaw the body is turning towards, in radians.
 var target_yaw := 0.0

@@ -1,3 +1,4 @@
+@tool
 @icon("res://addons/ultraversal/icons/player.svg")
 class_name UltraPlayer
 extends CharacterBody3D
@@ -37,13 +38,22 @@ const CAST_CLEAR_PRIORITY := (1 << 30) + 100
 @export_group("Parts")
 ## The visible body (the mannequin). It turns with [member body_y_rotation] when
 ## [member rotate_model_with_body] is on.
-@export var model: Node3D
+@export var model: Node3D:
+	set(value):
+		model = value
+		update_configuration_warnings()
 ## The area that detects interactable objects (ledges, ropes …); optional.
 @export var interactable_trigger: Area3D
 ## The first-person camera; optional.
-@export var camera: Camera3D
+@export var camera: Camera3D:
+	set(value):
+		camera = value
+		update_configuration_warnings()
 ## Whether setting [member body_y_rotation] also sets the model's Y rotation.
-@export var rotate_model_with_body := true
+@export var rotate_model_with_body := true:
+	set(value):
+		rotate_model_with_body = value
+		update_configuration_warnings()
 
 @export_group("Debug")
 ## Whether casts are recorded for debug drawing and the replay ([method get_frame_casts]).
@@ -126,9 +136,30 @@ func _notification(what: int) -> void:
 	if what == NOTIFICATION_EXIT_WORLD:
 		# Another world (or none) next time: look the space up again.
 		_space = null
+	elif what == NOTIFICATION_CHILD_ORDER_CHANGED and Engine.is_editor_hint():
+		update_configuration_warnings()
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := PackedStringArray()
+	if model == null and rotate_model_with_body:
+		warnings.append(
+			"Set Model (Parts) to the visible body: with none, nothing turns with the body's yaw."
+		)
+	if camera == null and not find_children("*", "Camera3D", true, false).is_empty():
+		warnings.append("A Camera3D is under this player but Camera (Parts) is not set to it.")
+	if not find_children("*", "Node", true, false).any(
+		func(node: Node) -> bool: return node is UltraState
+	):
+		warnings.append(
+			"No UltraState under this player: add its states (e.g. under a plain States node)."
+		)
+	return warnings
 
 
 func _ready() -> void:
+	if Engine.is_editor_hint():
+		return
 	previous_position = global_position
 	previous_velocity = velocity
 	_frame_hooks = FrameHooks.new()

@@ -1,3 +1,4 @@
+@tool
 @icon("res://addons/ultraversal/icons/replay.svg")
 class_name UltraDebugReplay
 extends Node
@@ -19,9 +20,15 @@ signal playback_started(replay: UltraReplay)
 signal playback_ended
 
 ## The recorder whose frames are played.
-@export var recorder: UltraReplayRecorder
+@export var recorder: UltraReplayRecorder:
+	set(value):
+		recorder = value
+		update_configuration_warnings()
 ## The model shown in playback (a scene with a [Skeleton3D], e.g. the mannequin).
-@export var model_scene: PackedScene
+@export var model_scene: PackedScene:
+	set(value):
+		model_scene = value
+		update_configuration_warnings()
 
 ## The playback while it runs, or [code]null[/code].
 var playback: UltraReplayPlayback
@@ -43,11 +50,24 @@ var _hidden_entity: Node3D
 var _mouse := Vector2(-1, -1)
 
 
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := PackedStringArray()
+	if recorder == null:
+		warnings.append("Set Recorder: the UltraReplayRecorder whose last frames the hotkey plays.")
+	if model_scene == null:
+		warnings.append("Set Model Scene (e.g. the mannequin): without it playback shows no body.")
+	return warnings
+
+
 func _ready() -> void:
+	if Engine.is_editor_hint():
+		return
 	process_mode = Node.PROCESS_MODE_ALWAYS
 
 
 func _unhandled_input(event: InputEvent) -> void:
+	if Engine.is_editor_hint():
+		return
 	if event.is_action_pressed(UltraInputActions.DEBUG_REPLAY):
 		if is_playing_back():
 			stop_playback()
@@ -151,6 +171,8 @@ func stop_playback() -> void:
 
 
 func _input(event: InputEvent) -> void:
+	if Engine.is_editor_hint():
+		return
 	var motion := event as InputEventMouseMotion
 	if motion != null and overlay != null and overlay.visible and playback != null:
 		# Hovering picks the ray under the mouse; the pick stays until the mouse moves again.
@@ -161,6 +183,8 @@ func _input(event: InputEvent) -> void:
 
 
 func _process(_delta: float) -> void:
+	if Engine.is_editor_hint():
+		return
 	if overlay != null and overlay.visible and playback != null:
 		if draw_frames and not playback.playing:
 			UltraFrameDrawer.draw(playback.get_current_frame())

@@ -1,3 +1,4 @@
+@tool
 class_name UltraReplayCamera
 extends Camera3D
 ## The playback camera, in three modes: Orbit around the replay player, FreeFlight, and POV (the
@@ -13,11 +14,15 @@ enum Mode { ORBIT, FREE_FLIGHT, POV }
 @export var mode := Mode.ORBIT:
 	set(value):
 		mode = value
-		if mode == Mode.FREE_FLIGHT:
+		update_configuration_warnings()
+		if mode == Mode.FREE_FLIGHT and is_inside_tree():
 			_flight_yaw = global_rotation.y
 			_flight_pitch = global_rotation.x
 ## What Orbit circles around (the replay player).
-@export var target: Node3D
+@export var target: Node3D:
+	set(value):
+		target = value
+		update_configuration_warnings()
 ## Height above the target's origin that Orbit looks at, in metres.
 @export var target_height := 1.2
 ## Orbit distance, in metres.
@@ -39,7 +44,16 @@ var _pov_fov := 75.0
 var _own_fov := 70.0
 
 
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := PackedStringArray()
+	if target == null and mode == Mode.ORBIT:
+		warnings.append("Set Target: the Orbit mode circles around it (the replay player).")
+	return warnings
+
+
 func _ready() -> void:
+	if Engine.is_editor_hint():
+		return
 	process_mode = Node.PROCESS_MODE_ALWAYS
 	_own_fov = fov
 
@@ -62,6 +76,8 @@ func mode_name() -> String:
 
 
 func _unhandled_input(event: InputEvent) -> void:
+	if Engine.is_editor_hint():
+		return
 	var motion := event as InputEventMouseMotion
 	if motion != null and Input.is_mouse_button_pressed(MOUSE_BUTTON_RIGHT):
 		if mode == Mode.ORBIT:
@@ -79,6 +95,8 @@ func _unhandled_input(event: InputEvent) -> void:
 
 
 func _process(delta: float) -> void:
+	if Engine.is_editor_hint():
+		return
 	match mode:
 		Mode.ORBIT:
 			var focus := Vector3.ZERO if target == null else target.global_position

@@ -1,3 +1,4 @@
+@tool
 @icon("res://addons/ultraversal/icons/replay.svg")
 class_name UltraReplayPlayback
 extends Node
@@ -12,7 +13,10 @@ signal frame_shown(index: int, frame: UltraReplayFrame)
 signal finished
 
 ## The model the frames are shown on.
-@export var player: UltraReplayPlayer
+@export var player: UltraReplayPlayer:
+	set(value):
+		player = value
+		update_configuration_warnings()
 
 ## The replay played.
 var replay: UltraReplay:
@@ -27,11 +31,22 @@ var playing := false
 var current_frame := 0
 
 
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := PackedStringArray()
+	if player == null:
+		warnings.append("Set Player: the UltraReplayPlayer the frames are shown on.")
+	return warnings
+
+
 func _ready() -> void:
+	if Engine.is_editor_hint():
+		return
 	process_mode = Node.PROCESS_MODE_ALWAYS
 
 
 func _physics_process(_delta: float) -> void:
+	if Engine.is_editor_hint():
+		return
 	if playing:
 		advance()
 

@@ -1,3 +1,4 @@
+@tool
 @icon("res://addons/ultraversal/icons/replay.svg")
 class_name UltraReplayRecorder
 extends Node
@@ -32,7 +33,10 @@ static var _held_frame := -1
 static var _held_action_count := -1
 
 ## The body recorded.
-@export var entity: Node3D
+@export var entity: Node3D:
+	set(value):
+		entity = value
+		update_configuration_warnings()
 ## The model's skeleton whose poses are recorded for playback (optional).
 @export var skeleton: Skeleton3D
 ## The camera recorded for the POV playback camera (default: the viewport's camera).
@@ -70,7 +74,16 @@ var _last_initiator := ""
 var _events := PackedStringArray()
 
 
+func _get_configuration_warnings() -> PackedStringArray:
+	var warnings := PackedStringArray()
+	if entity == null:
+		warnings.append("Set Entity: the body recorded (the player).")
+	return warnings
+
+
 func _ready() -> void:
+	if Engine.is_editor_hint():
+		return
 	add_to_group(GROUP)
 	process_physics_priority = PHYSICS_PRIORITY
 	replay.capacity = capacity
@@ -100,11 +113,15 @@ func _exit_tree() -> void:
 
 
 func _physics_process(_delta: float) -> void:
+	if Engine.is_editor_hint():
+		return
 	if recording and is_instance_valid(entity):
 		record_frame()
 
 
 func _unhandled_input(event: InputEvent) -> void:
+	if Engine.is_editor_hint():
+		return
 	if event.is_action_pressed(UltraInputActions.DEBUG_REPLAY_SAVE):
 		save_replay()
 
