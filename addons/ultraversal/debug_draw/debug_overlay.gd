@@ -30,15 +30,7 @@ var _side: RichTextLabel
 func _get_configuration_warnings() -> PackedStringArray:
 	var warnings := PackedStringArray()
 	if recorder == null:
-		(
-			warnings
-			. append(
-				(
-					"Set Recorder: the UltraReplayRecorder whose live frames are shown (without one, only "
-					+ "the frames given to show_frame() are)."
-				)
-			)
-		)
+		warnings.append("Set Recorder: the UltraReplayRecorder whose live frames it shows.")
 	return warnings
 
 
