@@ -287,4 +287,127 @@ func test_a_parkour_state_warns_outside_a_player() -> void:
 	body.add_child(falling)
 	assert_string_contains(_warnings(falling), "Parkour states move an UltraPlayer")
 	assert_string_contains(_warnings(falling), "Add a UltraAnimatorHelper helper")
+
+
+#endregion
+
+
+#region Missing exports, each node type
+## [script, where it goes ("player", "state", "ability", "body": a non-player entity's state),
+## the warning's fragment, the export that silences it, a value for it].
+func _export_cases() -> Array[Array]:
+	var ledge := ParkourLedgeData.new()
+	return [
+		[ParkourCatchingLedge, "player", "Set Ledge Data", &"ledge_data", ledge],
+		[ParkourHanging, "player", "Set Ledge Data", &"ledge_data", ledge],
+		[ParkourVaulting, "player", "Set Vault Data", &"vault_data", ParkourVaultData.new()],
+		[ParkourWallJumping, "player", "Set Ledge Data", &"ledge_data", ledge],
+		[ParkourCatchLedge, "player", "Set Ledge Data", &"ledge_data", ledge],
+		[
+			ParkourCatchLedge,
+			"player",
+			"Set Hands Room Shape",
+			&"hands_room_shape",
+			BoxShape3D.new()
+		],
+		[ParkourClimbUp, "player", "Set Ledge Data", &"ledge_data", ledge],
+		[ParkourClimbUp, "player", "Set Standing Shape", &"standing_shape", BoxShape3D.new()],
+		[ParkourDrop, "player", "Set Ledge Data", &"ledge_data", ledge],
+		[ParkourShimmy, "player", "Set Ledge Data", &"ledge_data", ledge],
+		[ParkourWallJump, "player", "Set Ledge Data", &"ledge_data", ledge],
+		[ParkourVault, "player", "Set Vault Data", &"vault_data", ParkourVaultData.new()],
+		[ParkourVault, "player", "Set Check Shape", &"check_shape", SphereShape3D.new()],
+		[
+			ParkourDetectStep,
+			"player",
+			"Set Stepping Data",
+			&"stepping_data",
+			ParkourSteppingData.new()
+		],
+		[
+			UltraCrouchingHelper,
+			"state",
+			"Set Stand Up Check Shape",
+			&"stand_up_check_shape",
+			BoxShape3D.new()
+		],
+		[
+			UltraGaitHelper,
+			"state",
+			"Set Walk Animation",
+			&"walk_animation",
+			UltraGaitAnimation.new()
+		],
+		[
+			UltraNaturalBodyRotationHelper,
+			"state",
+			"Set Config",
+			&"config",
+			UltraNaturalBodyRotationConfig.new()
+		],
+		[UltraAnimatorHelper, "state", "No driver layer", &"driver_layer", UltraDriverLayer.new()],
+		[
+			UltraCachedAnimatorHelper,
+			"state",
+			"No driver layer",
+			&"driver_layer",
+			UltraDriverLayer.new()
+		],
+		[
+			UltraCollidersHelper,
+			"state",
+			"Set Collider Set",
+			&"collider_set",
+			UltraPlayerColliderSet.new()
+		],
+	]
+
+
+func test_every_node_type_names_its_missing_export() -> void:
+	for case in _export_cases():
+		var script := case[0] as GDScript
+		var node := script.new() as Node
+		var host := _host(case[1] as String)
+		host.add_child(node)
+		var fragment := case[2] as String
+		var label := "%s: %s" % [script.get_global_name(), fragment]
+		if case[4] != null and node.get(case[3] as StringName) != null:
+			node.set(case[3] as StringName, null)
+		assert_string_contains(_warnings(node), fragment)
+		node.set(case[3] as StringName, case[4])
+		assert_false(_warnings(node).contains(fragment), label + " (set: gone)")
+
+
+## [script, where, fragment]: warnings about the place in the tree.
+func test_every_helper_names_a_wrong_host() -> void:
+	var cases: Array[Array] = [
+		[UltraTimeDurationHelper, "ability", "put it under a state"],
+		[UltraUsesGaitStateHelper, "ability", "put it under a state"],
+		[UltraCollidersHelper, "ability", "put this under a state"],
+		[UltraCrouchingHelper, "ability", "Crouching belongs to a state"],
+		[UltraPhysicsHelper, "body", "Physics moves a CharacterBody3D"],
+		[UltraRecordPlayerPropertiesHelper, "body", "works on an UltraPlayer entity only"],
+		[UltraCollidersHelper, "body", "must be a CollisionObject3D"],
+	]
+	for case in cases:
+		var helper := (case[0] as GDScript).new() as Node
+		_host(case[1] as String).add_child(helper)
+		assert_string_contains(_warnings(helper), case[2] as String)
+
+
+## A node to put the node under test in: the player itself, a state or an ability of a player,
+## or a state of a plain Node3D entity ("body").
+func _host(where: String) -> Node:
+	if where == "player":
+		return _player()
+	if where == "body":
+		var body := _keep(Node3D.new())
+		UltraEntity.mark(body)
+		var state := RecordingState.new()
+		body.add_child(state)
+		return state
+	var host: Node = RecordingState.new() if where == "state" else UltraAbility.new()
+	_player().add_child(host)
+	return host
+
 #endregion
