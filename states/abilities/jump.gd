@@ -19,3 +19,7 @@ func _component_physics_process(_delta: float) -> void:
 	var input := ParkourReceiveInput.of(self)
 	if input != null and input.jump_pressed:
 		queue_state_switch(ParkourJumping, QueuePolicy.OVERWRITE)
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, true, [ParkourJumping])

@@ -18,3 +18,7 @@ func _component_physics_process(_delta: float) -> void:
 	var player := entity as UltraPlayer
 	if player.movement.length() > dead_zone:
 		queue_state_switch(ParkourMoving)
+
+
+func _get_configuration_warnings() -> PackedStringArray:
+	return super() + ParkourAbilityWarnings.of(self, false, [ParkourMoving])
