@@ -4,53 +4,19 @@ class_name UltraDriverLayerBase
 extends UltraDriverResource
 ## Base of the driver layers: for every animation channel, the driver that animates it.
 ##
-## Each channel has a getter, [code]get_<channel>()[/code], returning the layer's override for it
-## or, when the layer has none, a default driver that damps the channel to zero. The overrides
-## come from [code]get_<channel>_override()[/code], which the kinds of layer implement (all of
-## them through [method _get_override]; a script may override single channel methods too).
-## [br][br]The [UltraAnimatorHelper] asks [method get_channel_driver] for every channel each
-## frame. Layers that choose or switch at runtime ([UltraBinaryChoiceDriverLayer],
-## [UltraToggleableDriverLayer]) keep the choice per user in the [UltraDriverContext] passed in.
+## Every channel is handled alike, by its [enum UltraAnimationChannels.Channel]:
+## [method get_channel_driver] returns the layer's override of the channel or, when the layer
+## has none, a default driver that damps the channel to zero (the thesis' per-channel getter,
+## [code]override ?? damp to zero[/code]). The overrides come from [method _get_override], the one
+## method a kind of layer implements.
+## [br][br]The [UltraAnimatorHelper] asks [method get_channel_driver] for every channel when its
+## layer tree or a choice in it changed. Layers that choose or switch at runtime
+## ([UltraBinaryChoiceDriverLayer], [UltraToggleableDriverLayer]) keep the choice per user in the
+## [UltraDriverContext] passed in.
 ## [codeblock]
-## var hand := layer.get_left_hand_position(context)   # an UltraVector3Driver, never null
+## var hand := layer.get_vector3_driver(UltraAnimationChannels.Channel.LEFT_HAND_POSITION, context)
+## # an UltraVector3Driver, never null
 ## [/codeblock]
-
-## Getter method of every channel ([enum UltraAnimationChannels.Channel] order).
-const _GETTERS: Array[StringName] = [
-	&"get_core_x_offset",
-	&"get_core_y_offset",
-	&"get_core_z_offset",
-	&"get_core_tilt",
-	&"get_core_lean",
-	&"get_spine_twist",
-	&"get_spine_curl",
-	&"get_left_foot_position",
-	&"get_right_foot_position",
-	&"get_left_knee_y_rotation",
-	&"get_right_knee_y_rotation",
-	&"get_left_hand_position",
-	&"get_right_hand_position",
-	&"get_left_elbow_y_rotation",
-	&"get_right_elbow_y_rotation",
-]
-## Override method of every channel ([enum UltraAnimationChannels.Channel] order).
-const _OVERRIDE_GETTERS: Array[StringName] = [
-	&"get_core_x_offset_override",
-	&"get_core_y_offset_override",
-	&"get_core_z_offset_override",
-	&"get_core_tilt_override",
-	&"get_core_lean_override",
-	&"get_spine_twist_override",
-	&"get_spine_curl_override",
-	&"get_left_foot_position_override",
-	&"get_right_foot_position_override",
-	&"get_left_knee_y_rotation_override",
-	&"get_right_knee_y_rotation_override",
-	&"get_left_hand_position_override",
-	&"get_right_hand_position_override",
-	&"get_left_elbow_y_rotation_override",
-	&"get_right_elbow_y_rotation_override",
-]
 
 ## λ of the default drivers used for channels without an override: how many times a second a
 ## channel's distance to zero halves.
@@ -70,29 +36,52 @@ const _OVERRIDE_GETTERS: Array[StringName] = [
 var _defaults: Dictionary = {}
 
 
-#region Generic access
-## The driver of [param channel]: its override, else the default damp-to-zero driver.
+## The driver of [param channel]: its override, else the default damp-to-zero driver; never
+## [code]null[/code]. An override of the wrong type (a float driver on a position channel, or the
+## other way round) is reported and replaced by the default.
 func get_channel_driver(
 	channel: UltraAnimationChannels.Channel, context: UltraDriverContext = null
 ) -> UltraDriverResource:
-	return call(_GETTERS[channel], context) as UltraDriverResource
+	var driver := _get_override(channel, context)
+	if driver == null:
+		return get_default_driver(channel)
+	var vector := UltraAnimationChannels.is_vector3(channel)
+	if vector:
+		if driver is UltraVector3Driver:
+			return driver
+	elif driver is UltraFloatDriver:
+		return driver
+	push_error(
+		(
+			"[ultraversal] driver layer %s: the override of %s is not an %s; it damps to zero."
+			% [
+				resource_path if not resource_path.is_empty() else str(self),
+				UltraAnimationChannels.NAMES[channel],
+				"UltraVector3Driver" if vector else "UltraFloatDriver",
+			]
+		)
+	)
+	return get_default_driver(channel)
 
 
-## The override of [param channel] in this layer, or [code]null[/code].
+## The override of [param channel] in this layer, or [code]null[/code] to leave the channel to
+## the layers below (or to damp to zero).
 func get_channel_override(
 	channel: UltraAnimationChannels.Channel, context: UltraDriverContext = null
 ) -> UltraDriverResource:
-	return call(_OVERRIDE_GETTERS[channel], context) as UltraDriverResource
+	return _get_override(channel, context)
 
 
-## The driver of a float [param channel] (see [method get_channel_driver]).
+## The driver of a float [param channel] (see [method get_channel_driver]); [code]null[/code] for
+## a position channel.
 func get_float_driver(
 	channel: UltraAnimationChannels.Channel, context: UltraDriverContext = null
 ) -> UltraFloatDriver:
 	return get_channel_driver(channel, context) as UltraFloatDriver
 
 
-## The driver of a [Vector3] [param channel] (see [method get_channel_driver]).
+## The driver of a [Vector3] [param channel] (see [method get_channel_driver]); [code]null[/code]
+## for a float channel.
 func get_vector3_driver(
 	channel: UltraAnimationChannels.Channel, context: UltraDriverContext = null
 ) -> UltraVector3Driver:
@@ -114,297 +103,10 @@ func reset(context: UltraDriverContext = null) -> void:
 		driver.reset(resolve_context(context))
 
 
-#endregion
-
-
-#region Channel getters
-## The driver of the core x offset: the override, else damp to zero.
-func get_core_x_offset(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_core_x_offset_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.CORE_X_OFFSET)
-		)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the core y offset: the override, else damp to zero.
-func get_core_y_offset(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_core_y_offset_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.CORE_Y_OFFSET)
-		)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the core z offset: the override, else damp to zero.
-func get_core_z_offset(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_core_z_offset_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.CORE_Z_OFFSET)
-		)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the core tilt: the override, else damp to zero.
-func get_core_tilt(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_core_tilt_override(context)
-	return (
-		driver if driver != null else get_default_driver(UltraAnimationChannels.Channel.CORE_TILT)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the core lean: the override, else damp to zero.
-func get_core_lean(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_core_lean_override(context)
-	return (
-		driver if driver != null else get_default_driver(UltraAnimationChannels.Channel.CORE_LEAN)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the spine twist: the override, else damp to zero.
-func get_spine_twist(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_spine_twist_override(context)
-	return (
-		driver if driver != null else get_default_driver(UltraAnimationChannels.Channel.SPINE_TWIST)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the spine curl: the override, else damp to zero.
-func get_spine_curl(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_spine_curl_override(context)
-	return (
-		driver if driver != null else get_default_driver(UltraAnimationChannels.Channel.SPINE_CURL)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the left foot position: the override, else damp to zero.
-func get_left_foot_position(context: UltraDriverContext = null) -> UltraVector3Driver:
-	var driver := get_left_foot_position_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.LEFT_FOOT_POSITION)
-		)
-		as UltraVector3Driver
-	)
-
-
-## The driver of the right foot position: the override, else damp to zero.
-func get_right_foot_position(context: UltraDriverContext = null) -> UltraVector3Driver:
-	var driver := get_right_foot_position_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.RIGHT_FOOT_POSITION)
-		)
-		as UltraVector3Driver
-	)
-
-
-## The driver of the left knee y rotation: the override, else damp to zero.
-func get_left_knee_y_rotation(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_left_knee_y_rotation_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.LEFT_KNEE_Y_ROTATION)
-		)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the right knee y rotation: the override, else damp to zero.
-func get_right_knee_y_rotation(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_right_knee_y_rotation_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.RIGHT_KNEE_Y_ROTATION)
-		)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the left hand position: the override, else damp to zero.
-func get_left_hand_position(context: UltraDriverContext = null) -> UltraVector3Driver:
-	var driver := get_left_hand_position_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.LEFT_HAND_POSITION)
-		)
-		as UltraVector3Driver
-	)
-
-
-## The driver of the right hand position: the override, else damp to zero.
-func get_right_hand_position(context: UltraDriverContext = null) -> UltraVector3Driver:
-	var driver := get_right_hand_position_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.RIGHT_HAND_POSITION)
-		)
-		as UltraVector3Driver
-	)
-
-
-## The driver of the left elbow y rotation: the override, else damp to zero.
-func get_left_elbow_y_rotation(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_left_elbow_y_rotation_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.LEFT_ELBOW_Y_ROTATION)
-		)
-		as UltraFloatDriver
-	)
-
-
-## The driver of the right elbow y rotation: the override, else damp to zero.
-func get_right_elbow_y_rotation(context: UltraDriverContext = null) -> UltraFloatDriver:
-	var driver := get_right_elbow_y_rotation_override(context)
-	return (
-		(
-			driver
-			if driver != null
-			else get_default_driver(UltraAnimationChannels.Channel.RIGHT_ELBOW_Y_ROTATION)
-		)
-		as UltraFloatDriver
-	)
-
-
-#endregion
-
-
-#region Channel overrides
-## This layer's driver for the core x offset, or [code]null[/code] to leave it to others.
-func get_core_x_offset_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return _get_override(UltraAnimationChannels.Channel.CORE_X_OFFSET, context) as UltraFloatDriver
-
-
-## This layer's driver for the core y offset, or [code]null[/code] to leave it to others.
-func get_core_y_offset_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return _get_override(UltraAnimationChannels.Channel.CORE_Y_OFFSET, context) as UltraFloatDriver
-
-
-## This layer's driver for the core z offset, or [code]null[/code] to leave it to others.
-func get_core_z_offset_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return _get_override(UltraAnimationChannels.Channel.CORE_Z_OFFSET, context) as UltraFloatDriver
-
-
-## This layer's driver for the core tilt, or [code]null[/code] to leave it to others.
-func get_core_tilt_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return _get_override(UltraAnimationChannels.Channel.CORE_TILT, context) as UltraFloatDriver
-
-
-## This layer's driver for the core lean, or [code]null[/code] to leave it to others.
-func get_core_lean_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return _get_override(UltraAnimationChannels.Channel.CORE_LEAN, context) as UltraFloatDriver
-
-
-## This layer's driver for the spine twist, or [code]null[/code] to leave it to others.
-func get_spine_twist_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return _get_override(UltraAnimationChannels.Channel.SPINE_TWIST, context) as UltraFloatDriver
-
-
-## This layer's driver for the spine curl, or [code]null[/code] to leave it to others.
-func get_spine_curl_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return _get_override(UltraAnimationChannels.Channel.SPINE_CURL, context) as UltraFloatDriver
-
-
-## This layer's driver for the left foot position, or [code]null[/code] to leave it to others.
-func get_left_foot_position_override(context: UltraDriverContext = null) -> UltraVector3Driver:
-	return (
-		_get_override(UltraAnimationChannels.Channel.LEFT_FOOT_POSITION, context)
-		as UltraVector3Driver
-	)
-
-
-## This layer's driver for the right foot position, or [code]null[/code] to leave it to others.
-func get_right_foot_position_override(context: UltraDriverContext = null) -> UltraVector3Driver:
-	return (
-		_get_override(UltraAnimationChannels.Channel.RIGHT_FOOT_POSITION, context)
-		as UltraVector3Driver
-	)
-
-
-## This layer's driver for the left knee y rotation, or [code]null[/code] to leave it to others.
-func get_left_knee_y_rotation_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return (
-		_get_override(UltraAnimationChannels.Channel.LEFT_KNEE_Y_ROTATION, context)
-		as UltraFloatDriver
-	)
-
-
-## This layer's driver for the right knee y rotation, or [code]null[/code] to leave it to others.
-func get_right_knee_y_rotation_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return (
-		_get_override(UltraAnimationChannels.Channel.RIGHT_KNEE_Y_ROTATION, context)
-		as UltraFloatDriver
-	)
-
-
-## This layer's driver for the left hand position, or [code]null[/code] to leave it to others.
-func get_left_hand_position_override(context: UltraDriverContext = null) -> UltraVector3Driver:
-	return (
-		_get_override(UltraAnimationChannels.Channel.LEFT_HAND_POSITION, context)
-		as UltraVector3Driver
-	)
-
-
-## This layer's driver for the right hand position, or [code]null[/code] to leave it to others.
-func get_right_hand_position_override(context: UltraDriverContext = null) -> UltraVector3Driver:
-	return (
-		_get_override(UltraAnimationChannels.Channel.RIGHT_HAND_POSITION, context)
-		as UltraVector3Driver
-	)
-
-
-## This layer's driver for the left elbow y rotation, or [code]null[/code] to leave it to others.
-func get_left_elbow_y_rotation_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return (
-		_get_override(UltraAnimationChannels.Channel.LEFT_ELBOW_Y_ROTATION, context)
-		as UltraFloatDriver
-	)
-
-
-## This layer's driver for the right elbow y rotation, or [code]null[/code] to leave it to others.
-func get_right_elbow_y_rotation_override(context: UltraDriverContext = null) -> UltraFloatDriver:
-	return (
-		_get_override(UltraAnimationChannels.Channel.RIGHT_ELBOW_Y_ROTATION, context)
-		as UltraFloatDriver
-	)
-
-
-#endregion
-
-
-## The override of [param channel] in this kind of layer, or [code]null[/code]. Implement it in a
-## new kind of layer.
+## The override of [param channel] in this kind of layer, or [code]null[/code]: an
+## [UltraFloatDriver] for a float channel, an [UltraVector3Driver] for a position channel
+## ([method UltraAnimationChannels.is_vector3]). Implement it in a new kind of layer; it is the
+## only per-channel method.
 func _get_override(
 	_channel: UltraAnimationChannels.Channel, _context: UltraDriverContext
 ) -> UltraDriverResource:
