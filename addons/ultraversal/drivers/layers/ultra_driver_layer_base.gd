@@ -6,7 +6,7 @@ extends UltraDriverResource
 ##
 ## Every channel is handled alike, by its [enum UltraAnimationChannels.Channel]:
 ## [method get_channel_driver] returns the layer's override of the channel or, when the layer
-## has none, a default driver that damps the channel to zero (the thesis' per-channel getter,
+## has none, a default driver that damps the channel to zero (the per-channel getter of [2.5.2],
 ## [code]override ?? damp to zero[/code]). The overrides come from [method _get_override], the one
 ## method a kind of layer implements.
 ## [br][br]The [UltraAnimatorHelper] asks [method get_channel_driver] for every channel when its
