@@ -22,7 +22,7 @@ export GODOT_BIN := $(CURDIR)/tools/godot_fixed.sh
 # The test runner: auto = GUT 9.6 when addons/gut holds it (else `make test` tries to download it
 # into .cache/), else gd-tools; RUNNER=gd-tools or RUNNER=gut to choose.
 RUNNER ?= auto
-RUNNER_BASE := tests/framework/selected/ultra_test_base.gd
+RUNNER_BASE := tests/framework/selected/project_test_base.gd
 
 .PHONY: FORCE help setup godot test format format-check lint unit play-check play bench shots soak \
 	replay-check editor editor-shot clean package package-check asset-library-branch
@@ -45,7 +45,7 @@ addons/gd-tools-test/gd_tools_test.gd: $(VENV)/.installed
 	@git checkout -- .gitignore gdlintrc gdformatrc 2>/dev/null || true
 	@touch $@
 
-# UltraTest's parent, GUT's or gd-tools' (tools/test_runner.py); rewritten only when the choice
+# ProjectTest's parent, GUT's or gd-tools' (tools/test_runner.py); rewritten only when the choice
 # changes, which then re-imports.
 $(RUNNER_BASE): FORCE addons/gd-tools-test/gd_tools_test.gd
 	@$(PYTHON) tools/test_runner.py select --runner $(RUNNER)

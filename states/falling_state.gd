@@ -8,6 +8,8 @@ extends ParkourAirState
 ## [code]vy / physics_ticks_per_second − 0.025[/code] (below it). The landing velocity is kept in
 ## [member landing_velocity] for LandingContact.
 
+const UltraFloorMatrix := preload("res://addons/ultraversal/casts/ultra_floor_matrix.gd")
+
 @export_group("Fall")
 ## The fastest fall, m/s (negative: down): [code]vy = max(vy + g·Δt, max_y_velocity)[/code].
 @export_range(-100.0, 0.0, 0.5, "or_less", "suffix:m/s") var max_y_velocity := -40.0

@@ -2,7 +2,7 @@
 class_name ParkourStationaryState
 extends ParkourState
 ## Base of the states that stand still (Default, Crouching; [3.2.1]): the speed damps to zero
-## and the feet find the floor with a [UltraFloorMatrix].
+## and the feet find the floor with a [code]UltraFloorMatrix[/code].
 ##
 ## Every physics frame: [code]velocity_h[/code] damps to zero ([member stop_smoothness]), nine
 ## rays build the floor matrix, the body's height becomes the mean of the two feet's floor
@@ -11,6 +11,8 @@ extends ParkourState
 ## under the body the layer's toggleable Balancing layer is enabled; with no support at all the
 ## state falls. Needs an [UltraPhysicsHelper] and an [UltraAnimatorHelper] whose layer tree holds
 ## the Balancing [UltraToggleableDriverLayer].
+
+const UltraFloorMatrix := preload("res://addons/ultraversal/casts/ultra_floor_matrix.gd")
 
 @export_group("Stopping")
 ## λ of the horizontal velocity's damping to zero: halvings per second.

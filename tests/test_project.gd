@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## The project itself: every script compiles, the settings the other issues rely on are there,
 ## and the text cites only what a user has (the thesis' sections, docs/DESIGN.md's anchors).
 

@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## tools/tour.gd's schedule: how many physics frames each step runs and on which frame of the
 ## tour each shot is taken (the frames it draws), for any scene's tour steps.
 

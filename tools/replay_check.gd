@@ -4,6 +4,8 @@ extends SceneTree
 ## [code]make replay-check FILE=path/to/run.uvreplay[/code], or
 ## [code]tools/godot.sh --headless -s tools/replay_check.gd -- path/to/run.uvreplay[/code].
 
+const UltraReplayFile := preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
+
 
 func _init() -> void:
 	var args := OS.get_cmdline_user_args()

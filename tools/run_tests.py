@@ -2,13 +2,13 @@
 """Runs `gd-tools test`, accepting suites that extend our own test base class.
 
 gd-tools 0.9.0 discovers a suite only when its file says `extends GdToolsTest`
-word for word. Ultraversal's suites extend `UltraTest` (tests/framework/), whose
-parent UltraTestBase this wrapper first makes gd-tools' (tools/test_runner.py
+word for word. Ultraversal's suites extend `ProjectTest` (tests/framework/), whose
+parent ProjectTestBase this wrapper first makes gd-tools' (tools/test_runner.py
 select; GdToolsTest through tests/framework/runners/gd_tools.gd, re-importing
 when that changed the choice). The GDScript runner runs the suites as they are,
 only the discovery's pattern is too narrow: this wrapper widens it to every
 class whose `extends` chain, read from the project's test scripts, reaches
-UltraTest, then hands over to the unchanged `gd-tools` command line.
+ProjectTest, then hands over to the unchanged `gd-tools` command line.
 
 Usage: run_tests.py [gd-tools test options...]
 """
@@ -28,7 +28,7 @@ _EXTENDS = re.compile(r"^\s*extends\s+(\w+)", re.MULTILINE)
 
 
 def test_base_classes(root: Path) -> list[str]:
-    """Class names under tests/ whose extends chain reaches UltraTest."""
+    """Class names under tests/ whose extends chain reaches ProjectTest."""
     parents: dict[str, str] = {}
     for path in (root / "tests").rglob("*.gd"):
         source = path.read_text(encoding="utf-8")
@@ -38,10 +38,10 @@ def test_base_classes(root: Path) -> list[str]:
     found = []
     for name in parents:
         seen, current = set(), name
-        while current in parents and current not in seen and current != "UltraTest":
+        while current in parents and current not in seen and current != "ProjectTest":
             seen.add(current)
             current = parents[current]
-        if current == "UltraTest":
+        if current == "ProjectTest":
             found.append(name)
     return sorted(found)
 
@@ -51,7 +51,7 @@ def main() -> int:
     os.environ.setdefault("GODOT_BIN", str(root / "tools" / "godot_fixed.sh"))
     if test_runner.prepare("gd-tools") != 0:
         return 1
-    names = "|".join(["GdToolsTest", "UltraTest", *map(re.escape, test_base_classes(root))])
+    names = "|".join(["GdToolsTest", "ProjectTest", *map(re.escape, test_base_classes(root))])
     discovery._EXTENDS_RE = re.compile(rf"^\s*extends\s+(?:{names})(?:\s|$)", re.MULTILINE)
     # Folders holding a .gdignore are not part of the project for Godot (the adapter of the runner
     # not in use, tests/framework/runners/): not for the discovery either.

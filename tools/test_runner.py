@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Chooses the test runner, checks the suites suit both, and runs them.
 
-The suites extend UltraTest (tests/framework/ultra_test.gd), which extends
-UltraTestBase. Which class that is gets decided here and written to the
-git-ignored tests/framework/selected/ultra_test_base.gd:
+The suites extend ProjectTest (tests/framework/project_test.gd), which extends
+ProjectTestBase. Which class that is gets decided here and written to the
+git-ignored tests/framework/selected/project_test_base.gd:
 
 - GUT 9.6 (tests/framework/runners/gut.gd, `extends GutTest`) when
   addons/gut holds GUT 9.6;
@@ -43,7 +43,7 @@ GUT_TIMEOUT = 6.0
 GUT_DEADLINE = 8.0
 GD_TOOLS_VERSION = "0.9.0"
 FRAMEWORK = ROOT / "tests" / "framework"
-SELECTED = FRAMEWORK / "selected" / "ultra_test_base.gd"
+SELECTED = FRAMEWORK / "selected" / "project_test_base.gd"
 FALLBACK_DIR = FRAMEWORK / "no_runner"
 RUNNER_SCRIPTS = {
     "gut": "res://tests/framework/runners/gut.gd",
@@ -112,11 +112,11 @@ def download_gut() -> str | None:
 
 
 def select(runner: str) -> bool:
-    """Makes UltraTestBase the given runner's; returns whether anything changed."""
+    """Makes ProjectTestBase the given runner's; returns whether anything changed."""
     text = (
-        "class_name UltraTestBase\n"
+        "class_name ProjectTestBase\n"
         f'extends "{RUNNER_SCRIPTS[runner]}"\n'
-        "## The test runner UltraTest extends, chosen by tools/test_runner.py (generated, ignored\n"
+        "## The test runner ProjectTest extends, chosen by tools/test_runner.py (generated, ignored\n"
         "## by git; `make setup` or `make test` writes it again).\n"
     )
     changed = False
@@ -174,7 +174,7 @@ def _reaches_ultra_test(path: Path, sources: dict[Path, str], classes: dict[str,
         if not match:
             return False
         base = match.group(1)
-        if base == "UltraTest":
+        if base == "ProjectTest":
             return True
         if base.startswith('"'):
             path = (path.parent / base.strip('"')).resolve()
@@ -195,7 +195,7 @@ def check() -> tuple[set[tuple[str, str]], list[str]]:
         match = _CLASS.search(source)
         if match:
             classes[match.group(1)] = path
-    api = {m.group(2) for m in _FUNC.finditer((FALLBACK_DIR / "ultra_test_base.gd").read_text())}
+    api = {m.group(2) for m in _FUNC.finditer((FALLBACK_DIR / "project_test_base.gd").read_text())}
     helpers = {m.group(2) for source in sources.values() for m in _FUNC.finditer(source)}
     problems: list[str] = []
     tests: set[tuple[str, str]] = set()
@@ -227,7 +227,7 @@ def check() -> tuple[set[tuple[str, str]], list[str]]:
                     line = source.count("\n", 0, call.start()) + 1
                     problems.append(
                         f"{name}:{line}: {call.group(1)} is not in the runner API both runners "
-                        "share (tests/framework/no_runner/ultra_test_base.gd)"
+                        "share (tests/framework/no_runner/project_test_base.gd)"
                     )
     return tests, problems
 

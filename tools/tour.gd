@@ -28,6 +28,8 @@ extends SceneTree
 ## [br]With [code]--replay=<path>[/code] the tour is also recorded (the scene's own
 ## [UltraReplayRecorder], or one added to its first entity) and saved there: a demo replay.
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
+
 ## Width of the README pictures, in pixels (height keeps the aspect).
 const PICTURE_WIDTH := 960
 ## JPEG quality of the README pictures.

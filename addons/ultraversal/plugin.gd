@@ -4,6 +4,7 @@ extends EditorPlugin
 ## enabled), the replay timeline dock in the bottom panel, and the debugger plugin that streams
 ## the running game's frames into it. [method _exit_tree] removes them in reverse order.
 
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 const AUTOLOAD_NAME := "StateMachine"
 const AUTOLOAD_PATH := "res://addons/ultraversal/state_machine/state_machine.gd"
 const TimelineDock := preload("editor/timeline_dock.gd")

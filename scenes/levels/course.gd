@@ -65,7 +65,7 @@ func _ready() -> void:
 		# A slide off the ice ramp is far too fast to stop on the flat: a kerb ends it (a ledge
 		# ends a slide in Crouching).
 		var kerb_at := slide_section.to_global(Vector3(4.0, 0.0, -13.5))
-		UltraLevelGeometry.step(self, 0.3, kerb_at, Vector2(2.5, 1.0)).name = "IceKerb"
+		CourseGeometry.step(self, 0.3, kerb_at, Vector2(2.5, 1.0)).name = "IceKerb"
 	if start_area != null:
 		start_area.body_entered.connect(_on_start_entered)
 		start_area.body_exited.connect(_on_start_exited)

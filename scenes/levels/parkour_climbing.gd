@@ -1,5 +1,5 @@
 @tool
-extends UltraLevelSection
+extends CourseSection
 ## A course section for ledges and walls, in lanes that run forward (−Z) from its origin: walls
 ## whose tops are caught and climbed, an overhang to hang from beside a wall to cling to, a long
 ## ledge to shimmy along with a pillar that stops it, a ledge under a low ceiling (no room to
@@ -65,7 +65,7 @@ const _STOP_COLOR := Color(0.8, 0.3, 0.2)
 
 func _build() -> void:
 	if with_floor:
-		UltraLevelGeometry.flat_floor(_geometry, Vector2(34.0, 34.0), 0.0, Vector2(10.0, -9.0))
+		CourseGeometry.flat_floor(_geometry, Vector2(34.0, 34.0), 0.0, Vector2(10.0, -9.0))
 	_build_wall("Ledge160", Vector3(0.0, 0.0, ROWS[0]), LEDGE_HEIGHTS[0], 3.0)
 	_build_wall("Ledge220", Vector3(5.0, 0.0, ROWS[0]), LEDGE_HEIGHTS[1], 3.0)
 	_build_box_wall(Vector3(10.0, 0.0, ROWS[0]))
@@ -153,7 +153,7 @@ func _block(
 ) -> StaticBody3D:
 	var size := Vector3(width, height - bottom, depth)
 	var center := face + Vector3(0.0, (height + bottom) * 0.5, -depth * 0.5)
-	return UltraLevelGeometry.box(
+	return CourseGeometry.box(
 		_geometry, size, Transform3D(Basis.IDENTITY, center), color, block_name
 	)
 
@@ -233,7 +233,7 @@ func _build_low_ceiling(face: Vector3) -> void:
 	var ceiling_bottom := CEILING_LEDGE_HEIGHT + CEILING_ROOM
 	_block(
 		face + Vector3(0.0, 0.0, -0.4),
-		ceiling_bottom + UltraLevelGeometry.SLAB_THICKNESS,
+		ceiling_bottom + CourseGeometry.SLAB_THICKNESS,
 		3.4,
 		2.1,
 		_STOP_COLOR,
@@ -242,7 +242,7 @@ func _build_low_ceiling(face: Vector3) -> void:
 	)
 	_block(face + Vector3(0.0, 0.0, -2.1), ceiling_bottom, 3.4, 0.4, _STOP_COLOR, "LowCeilingBack")
 	var text := "ceiling %.1f m over the top: no climb" % CEILING_ROOM
-	_add_feature_at("LowCeiling", text, face, ceiling_bottom + UltraLevelGeometry.SLAB_THICKNESS)
+	_add_feature_at("LowCeiling", text, face, ceiling_bottom + CourseGeometry.SLAB_THICKNESS)
 
 
 ## A tower [constant TOWER_HEIGHT] high and, [constant TOWER_GAP] beyond it, a wall to catch

@@ -3,7 +3,7 @@ extends Node3D
 ## A parkour line for the Vaulting and Rolling states: a 6 m drop where a roll saves the landing,
 ## a waist-high box to vault onto and a thin wall to vault over, one after another along −Z.
 ##
-## The geometry is built when the scene is ready ([UltraLevelGeometry], the test course's
+## The geometry is built when the scene is ready ([CourseGeometry], the test course's
 ## builder); the player (a child) starts on the tower. [method tour_steps] is the scripted run
 ## through the line ([code]tools/godot.sh -s tools/tour.gd -- scene=<this scene>[/code]).
 
@@ -38,16 +38,16 @@ func _enter_tree() -> void:
 func _ready() -> void:
 	UltraInputActions.ensure_registered()
 	if standalone:
-		UltraLevelGeometry.flat_floor(self, Vector2(8.0, 30.0), 0.0, Vector2(0.0, -10.0))
-	UltraLevelGeometry.box(
+		CourseGeometry.flat_floor(self, Vector2(8.0, 30.0), 0.0, Vector2(0.0, -10.0))
+	CourseGeometry.box(
 		self,
 		Vector3(3.0, TOWER_HEIGHT, 3.0),
 		Transform3D(Basis.IDENTITY, Vector3(0.0, TOWER_HEIGHT * 0.5, 0.0))
 	)
-	UltraLevelGeometry.box(
+	CourseGeometry.box(
 		self, Vector3(3.0, 1.0, 1.5), Transform3D(Basis.IDENTITY, Vector3(0.0, 0.5, BOX_Z - 0.75))
 	)
-	UltraLevelGeometry.box(
+	CourseGeometry.box(
 		self, Vector3(3.0, 1.0, 0.2), Transform3D(Basis.IDENTITY, Vector3(0.0, 0.5, WALL_Z - 0.1))
 	)
 	if player != null:

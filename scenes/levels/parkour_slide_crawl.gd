@@ -1,5 +1,5 @@
 @tool
-extends UltraLevelSection
+extends CourseSection
 ## A course section for sliding and crawling, in lanes that run forward (−Z) from its origin: a
 ## bar to slide under, a downhill ramp of ice and one of rough concrete, a vent to crawl
 ## through.
@@ -33,7 +33,7 @@ const CONCRETE_FRICTION := 1.0
 
 func _build() -> void:
 	if with_floor:
-		UltraLevelGeometry.flat_floor(_geometry, Vector2(24.0, 40.0), 0.0, Vector2(6.0, -10.0))
+		CourseGeometry.flat_floor(_geometry, Vector2(24.0, 40.0), 0.0, Vector2(6.0, -10.0))
 	_build_bar(Vector3(0.0, 0.0, -8.0))
 	_build_ramp(Vector3(4.0, 0.0, 0.0), ICE_FRICTION, Color(0.7, 0.85, 0.95), "IceRamp")
 	_build_ramp(Vector3(8.0, 0.0, 0.0), CONCRETE_FRICTION, Color(0.5, 0.5, 0.48), "ConcreteRamp")
@@ -42,7 +42,7 @@ func _build() -> void:
 
 ## A bar across a 3 m lane at [param at] (floor level), a run-up of 8 m before it.
 func _build_bar(at: Vector3) -> void:
-	var bar := UltraLevelGeometry.box(
+	var bar := CourseGeometry.box(
 		_geometry,
 		Vector3(3.0, 0.2, 0.3),
 		Transform3D(Basis.IDENTITY, at + Vector3.UP * (BAR_CLEARANCE + 0.1)),
@@ -50,7 +50,7 @@ func _build_bar(at: Vector3) -> void:
 		"SlideBar"
 	)
 	for side: float in [-1.6, 1.6]:
-		UltraLevelGeometry.step(
+		CourseGeometry.step(
 			_geometry, BAR_CLEARANCE + 0.2, at + Vector3(side, 0.0, 0.0), Vector2(0.2, 0.3)
 		)
 	bar.name = "SlideBar"
@@ -62,7 +62,7 @@ func _build_bar(at: Vector3) -> void:
 func _build_ramp(at: Vector3, friction: float, color: Color, feature: String) -> void:
 	var material := PhysicsMaterial.new()
 	material.friction = friction
-	var platform := UltraLevelGeometry.box(
+	var platform := CourseGeometry.box(
 		_geometry,
 		Vector3(2.5, RAMP_HEIGHT, 6.0),
 		Transform3D(Basis.IDENTITY, at + Vector3(0.0, RAMP_HEIGHT * 0.5, 3.0)),
@@ -71,7 +71,7 @@ func _build_ramp(at: Vector3, friction: float, color: Color, feature: String) ->
 	)
 	platform.physics_material_override = material
 	var length := RAMP_HEIGHT / sin(deg_to_rad(RAMP_ANGLE))
-	var ramp := UltraLevelGeometry.slope(
+	var ramp := CourseGeometry.slope(
 		_geometry, -RAMP_ANGLE, at + Vector3.UP * RAMP_HEIGHT, length, 2.5
 	)
 	ramp.name = feature
@@ -85,9 +85,9 @@ func _build_ramp(at: Vector3, friction: float, color: Color, feature: String) ->
 func _build_vent(at: Vector3, length: float) -> void:
 	var middle := at + Vector3(0.0, 0.0, -length * 0.5)
 	for side: float in [-0.7, 0.7]:
-		UltraLevelGeometry.step(
+		CourseGeometry.step(
 			_geometry, VENT_CLEARANCE + 0.6, middle + Vector3(side, 0.0, 0.0), Vector2(0.4, length)
 		)
-	var top := UltraLevelGeometry.ceiling(_geometry, VENT_CLEARANCE, middle, Vector2(1.8, length))
+	var top := CourseGeometry.ceiling(_geometry, VENT_CLEARANCE, middle, Vector2(1.8, length))
 	top.name = "Vent"
 	add_feature("Vent", "crawl (0.6 m)", at + Vector3(0.0, 0.0, 2.0))

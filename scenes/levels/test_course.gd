@@ -1,5 +1,5 @@
 @tool
-extends UltraLevelSection
+extends CourseSection
 ## The test course: every kind of ground the parkour states must handle, side by side in lanes
 ## that run forward (−Z) from a start line at z = 0.
 ##
@@ -35,7 +35,7 @@ const FEATURE_Z := -3.0
 
 
 func _build() -> void:
-	UltraLevelGeometry.flat_floor(_geometry, Vector2(80.0, 80.0))
+	CourseGeometry.flat_floor(_geometry, Vector2(80.0, 80.0))
 	add_spawn("Start", Vector3.ZERO)
 	_build_slopes()
 	_build_steps()
@@ -55,7 +55,7 @@ func _build_slopes() -> void:
 	for i in SLOPE_ANGLES.size():
 		var angle := SLOPE_ANGLES[i]
 		var x := -15.0 + 3.0 * i
-		UltraLevelGeometry.slope(_geometry, angle, Vector3(x, 0.0, FEATURE_Z), 7.0, 2.5)
+		CourseGeometry.slope(_geometry, angle, Vector3(x, 0.0, FEATURE_Z), 7.0, 2.5)
 		add_feature("Slope%d" % roundi(angle), "%d°" % roundi(angle), Vector3(x, 0.0, -1.0))
 
 
@@ -63,7 +63,7 @@ func _build_steps() -> void:
 	for i in STEP_HEIGHTS.size():
 		var height := STEP_HEIGHTS[i]
 		var z := FEATURE_Z - 0.5 - 3.0 * i
-		UltraLevelGeometry.step(_geometry, height, Vector3(-3.0, 0.0, z), Vector2(2.0, 1.0))
+		CourseGeometry.step(_geometry, height, Vector3(-3.0, 0.0, z), Vector2(2.0, 1.0))
 		var label := "Step%dcm" % roundi(height * 100.0)
 		add_feature(label, "%d cm" % roundi(height * 100.0), Vector3(-3.0, 0.0, z + 1.5))
 
@@ -72,10 +72,10 @@ func _build_stairs() -> void:
 	var count := 8
 	var rise := 0.18
 	var run := 0.3
-	UltraLevelGeometry.staircase(_geometry, Vector3(3.0, 0.0, FEATURE_Z), count, rise, run, 2.0)
+	CourseGeometry.staircase(_geometry, Vector3(3.0, 0.0, FEATURE_Z), count, rise, run, 2.0)
 	var top := rise * count
 	var landing_z := FEATURE_Z - run * count - 1.5
-	UltraLevelGeometry.step(_geometry, top, Vector3(3.0, 0.0, landing_z), Vector2(2.0, 3.0))
+	CourseGeometry.step(_geometry, top, Vector3(3.0, 0.0, landing_z), Vector2(2.0, 3.0))
 	add_feature("Staircase", "stairs", Vector3(3.0, 0.0, -1.0))
 
 
@@ -83,7 +83,7 @@ func _build_beam() -> void:
 	var length := 8.0
 	var center := Vector3(6.0, BEAM_HEIGHT - BEAM_WIDTH * 0.5, FEATURE_Z - length * 0.5)
 	(
-		UltraLevelGeometry
+		CourseGeometry
 		. box(
 			_geometry,
 			Vector3(BEAM_WIDTH, BEAM_WIDTH, length),
@@ -94,8 +94,8 @@ func _build_beam() -> void:
 	)
 	for z: float in [FEATURE_Z - 0.5, FEATURE_Z - length + 0.5]:
 		var post_height := BEAM_HEIGHT - BEAM_WIDTH
-		UltraLevelGeometry.step(_geometry, post_height, Vector3(6.0, 0.0, z), Vector2(0.1, 0.1))
-	UltraLevelGeometry.step(_geometry, BEAM_HEIGHT, Vector3(6.0, 0.0, FEATURE_Z + 0.5))
+		CourseGeometry.step(_geometry, post_height, Vector3(6.0, 0.0, z), Vector2(0.1, 0.1))
+	CourseGeometry.step(_geometry, BEAM_HEIGHT, Vector3(6.0, 0.0, FEATURE_Z + 0.5))
 	add_feature("Beam", "beam", Vector3(6.0, BEAM_HEIGHT, FEATURE_Z + 0.5))
 
 
@@ -123,7 +123,7 @@ func _build_rubble() -> void:
 				random.randf_range(-0.2, 0.2)
 			)
 		)
-		UltraLevelGeometry.box(
+		CourseGeometry.box(
 			rubble, size, Transform3D(basis, at), Color(0.5, 0.47, 0.42), "Stone%d" % i
 		)
 	add_feature("Rubble", "rubble", Vector3(9.0, 0.0, -1.0))
@@ -132,12 +132,10 @@ func _build_rubble() -> void:
 func _build_ceiling() -> void:
 	var length := 6.0
 	var base := Vector3(12.0, 0.0, FEATURE_Z - length * 0.5)
-	UltraLevelGeometry.ceiling(_geometry, CEILING_CLEARANCE, base, Vector2(3.0, length))
+	CourseGeometry.ceiling(_geometry, CEILING_CLEARANCE, base, Vector2(3.0, length))
 	for side: float in [-1.75, 1.75]:
 		var wall_size := Vector2(0.5, length)
-		UltraLevelGeometry.step(
-			_geometry, CEILING_CLEARANCE, base + Vector3(side, 0.0, 0.0), wall_size
-		)
+		CourseGeometry.step(_geometry, CEILING_CLEARANCE, base + Vector3(side, 0.0, 0.0), wall_size)
 	add_feature("LowCeiling", "1.2 m", Vector3(12.0, 0.0, -1.0))
 
 
@@ -146,6 +144,6 @@ func _build_drops() -> void:
 		var height := DROP_HEIGHTS[i]
 		var x := 16.0 + 4.0 * i
 		var base := Vector3(x, 0.0, FEATURE_Z - 1.5)
-		var tower := UltraLevelGeometry.step(_geometry, height, base, Vector2(3.0, 3.0))
+		var tower := CourseGeometry.step(_geometry, height, base, Vector2(3.0, 3.0))
 		tower.name = "Drop%dm" % roundi(height)
 		add_feature("Drop%d" % roundi(height), "%d m" % roundi(height), base + Vector3.UP * height)

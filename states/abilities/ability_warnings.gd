@@ -8,6 +8,8 @@ extends RefCounted
 ##     return super() + ParkourAbilityWarnings.of(self, true, [ParkourJumping])
 ## [/codeblock]
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
+
 
 ## What is wrong around [param ability] (nothing when it has no entity yet: the component's own
 ## warning says so): the entity is not an [UltraPlayer]; [param reads_input] and no

@@ -1,5 +1,5 @@
-class_name UltraAnimTest
-extends UltraTest
+class_name AnimTest
+extends ProjectTest
 ## Base of the IK and animation suites: builds mannequins whose skeleton is updated by hand
 ## ([method add_mannequin]) and captures the poses the modifiers produce.
 

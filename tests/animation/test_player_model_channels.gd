@@ -1,8 +1,9 @@
-extends UltraTest
+extends ProjectTest
 ## UltraPlayerModel applies the entity's animation channels to its animators: an entity with a
 ## state whose UltraAnimatorHelper drives a preset layer, and the mannequin as the entity's
 ## child, run for N physics frames; poses are read during [signal Skeleton3D.skeleton_updated].
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
 const MANNEQUIN_PATH := "res://scenes/mannequin/mannequin.tscn"
 const MM := 0.001
 ## Enough frames for a damping of 20 halvings per second to close any distance to < 1 µm.

@@ -2,7 +2,7 @@ extends SceneTree
 ## Benchmarks of the limb IK and the player model's animators.
 ##
 ## Prints [code]BENCH <name> <value> <unit>[/code] lines (and [code]#[/code] notes):
-## [br]- [code]ik_solve_gdscript[/code]: one [method UltraLimbIK.solve] call, pure math.
+## [br]- [code]ik_solve_gdscript[/code]: one [code]UltraLimbIK.solve()[/code] call, pure math.
 ## [br]- [code]ik_solve_native_twoboneik3d[/code]: one skeleton update by Godot's native
 ## [TwoBoneIK3D] on the mannequin's left arm. A native solve cannot be called on its own, so
 ## this is timed inside the skeleton update: from a marker modifier placed first to the IK's
@@ -17,6 +17,8 @@ extends SceneTree
 ## [br]Run: [code]make bench[/code] (or [code]tools/godot.sh --fixed --headless --path .
 ## --script res://tests/bench/bench_ik.gd[/code]).
 
+const UltraLimbIK := preload("res://addons/ultraversal/ik/ultra_limb_ik.gd")
+const UltraLimbPose := preload("res://addons/ultraversal/ik/ultra_limb_pose.gd")
 const MANNEQUIN := preload("res://scenes/mannequin/mannequin.tscn")
 const SOLVES := 50000
 const IK_SKELETONS := 64

@@ -81,7 +81,7 @@ static func simulated_player(index: int, count: int, meshes: bool = false) -> Pa
 func _frame_usec(count: int, meshes: bool, debug_data: bool = true, running := true) -> float:
 	var level := Node3D.new()
 	root.add_child(level)
-	UltraLevelGeometry.flat_floor(level, Vector2(400.0, 400.0))
+	CourseGeometry.flat_floor(level, Vector2(400.0, 400.0))
 	for i in count:
 		var player := simulated_player(i, count, meshes)
 		(player.get_node("ReplayRecorder") as UltraReplayRecorder).record_debug = debug_data
@@ -115,7 +115,7 @@ class Capsule:
 func _capsules_usec(count: int) -> float:
 	var level := Node3D.new()
 	root.add_child(level)
-	UltraLevelGeometry.flat_floor(level, Vector2(400.0, 400.0))
+	CourseGeometry.flat_floor(level, Vector2(400.0, 400.0))
 	for i in count:
 		var body := Capsule.new()
 		var shape := CollisionShape3D.new()

@@ -51,11 +51,11 @@ func _run() -> void:
 func _frame_usec(count: int, setup: Setup) -> float:
 	var level := Node3D.new()
 	root.add_child(level)
-	UltraLevelGeometry.flat_floor(level, Vector2(400.0, 400.0))
+	CourseGeometry.flat_floor(level, Vector2(400.0, 400.0))
 	var face_z := 150.0 - WALL_GAP
 	var wall_top := AIR_HEIGHT + 100.0 if setup == Setup.NEAR_WALL else 3.0
 	if setup != Setup.FALLING:
-		UltraLevelGeometry.box(
+		CourseGeometry.box(
 			level,
 			Vector3(CROWD * 3.0 + 10.0, wall_top, 2.0),
 			Transform3D(Basis.IDENTITY, Vector3(0.0, wall_top * 0.5, face_z - 1.0))

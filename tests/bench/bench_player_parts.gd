@@ -79,7 +79,7 @@ func _run() -> void:
 func _build() -> void:
 	_level = Node3D.new()
 	root.add_child(_level)
-	UltraLevelGeometry.flat_floor(_level, Vector2(400.0, 400.0))
+	CourseGeometry.flat_floor(_level, Vector2(400.0, 400.0))
 	for i in CROWD:
 		var player := BenchPlayer.simulated_player(i, CROWD)
 		_level.add_child(player)

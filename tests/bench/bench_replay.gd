@@ -2,6 +2,9 @@ extends SceneTree
 ## Replay benchmarks: recording cost per frame, bytes per frame on disk, load and seek times of a
 ## 30-minute replay. Prints BENCH lines; run with `make bench`.
 
+const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayFile := preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 const MINUTES := 30
 const BONES := 18
 const PATH := "user://bench_replay.uvreplay"

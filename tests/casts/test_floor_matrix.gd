@@ -1,7 +1,8 @@
-extends UltraTest
+extends ProjectTest
 ## FloorMatrix [3.2.1]: the pure choice of the feet's cells, its numbers, the ring geometry,
 ## and the matrix on a real 20° slope.
 
+const UltraFloorMatrix := preload("res://addons/ultraversal/casts/ultra_floor_matrix.gd")
 const FLAT := Vector3.UP
 
 
@@ -119,7 +120,7 @@ func test_ray_segments_turn_with_the_body() -> void:
 
 
 func test_on_a_20_degree_slope_the_player_finds_a_pair() -> void:
-	var level := add_node(UltraTestLevel.new()) as UltraTestLevel
+	var level := add_node(LevelBuilder.new()) as LevelBuilder
 	level.add_floor()
 	level.add_slope(20.0, Vector3(0, 0, 0), 8.0, 3.0)
 	var player := level.add_player(Vector3(0.0, 1.5, -3.0))

@@ -1,17 +1,17 @@
-extends UltraTest
+extends ProjectTest
 ## The player's cast helpers against real geometry: hits, success flags, self-exclusion and the
 ## frame's record list.
 
 const ProbeState := preload("res://tests/player/fixtures/probe_state.gd")
 
-var level: UltraTestLevel
+var level: LevelBuilder
 var player: UltraPlayer
 var state: ProbeState
 
 
 func before_each() -> void:
 	super()
-	level = add_node(UltraTestLevel.new()) as UltraTestLevel
+	level = add_node(LevelBuilder.new()) as LevelBuilder
 	level.add_floor()
 	state = ProbeState.new()
 	state.name = "Probe"

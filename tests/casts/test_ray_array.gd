@@ -1,6 +1,8 @@
-extends UltraTest
+extends ProjectTest
 ## The ray-array builder without physics: grid offsets for each offset behaviour, ray geometry,
 ## and the result's questions over hand-made casts.
+
+const UltraRayArrayResult := preload("res://addons/ultraversal/casts/ultra_ray_array_result.gd")
 
 
 func _config(x: UltraRayArrayAxis, z: UltraRayArrayAxis) -> UltraRayArrayConfig:

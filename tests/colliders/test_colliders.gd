@@ -1,15 +1,18 @@
-extends UltraTest
+extends ProjectTest
 ## Dynamic colliders [2.3.3]: the slot formula, shape owners per body, and a state's colliders
 ## registered disabled, enabled on enter, disabled on exit.
 
+const UltraColliderRegistration := preload(
+	"res://addons/ultraversal/colliders/ultra_collider_registration.gd"
+)
 const ProbeState := preload("res://tests/player/fixtures/probe_state.gd")
 
-var level: UltraTestLevel
+var level: LevelBuilder
 
 
 func before_each() -> void:
 	super()
-	level = add_node(UltraTestLevel.new()) as UltraTestLevel
+	level = add_node(LevelBuilder.new()) as LevelBuilder
 	level.add_floor()
 
 

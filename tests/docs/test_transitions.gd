@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## docs/DESIGN.md's "State transitions" table against the code: every state switch call in the
 ## states, abilities and mixins has its row (file and target), every row has its call, and the
 ## rows name real states. A failure names the call or the row.

@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Driver layers: damp-to-zero defaults, stacks (last override wins), binary choice, toggles,
 ## per-user choices and traversal.
 

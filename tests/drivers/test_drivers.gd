@@ -1,7 +1,8 @@
-extends UltraTest
+extends ProjectTest
 ## The drivers and their functions: the damping formula, angles, chains, fixed-time blends,
 ## transformers, per-user runtime values and live edits of a preset.
 
+const UltraDamping := preload("res://addons/ultraversal/drivers/interpolation/ultra_damping.gd")
 const DELTAS: Array[float] = [1.0 / 240.0, 1.0 / 60.0, 1.0 / 30.0, 0.1, 0.5]
 const SMOOTHNESSES: Array[float] = [0.05, 0.25, 1.0, 20.0]
 

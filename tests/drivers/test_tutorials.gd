@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Tutorials 02 (drivers) and 03 (driver layers): the scenes load, react to their keys and give
 ## the screenshot tool a valid tour.
 

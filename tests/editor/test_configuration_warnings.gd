@@ -1,9 +1,10 @@
-extends UltraTest
+extends ProjectTest
 ## The editor's configuration warnings: each node type a user places names what is wrong in a
 ## wrong tree (a missing export, a wrong parent, a missing state or ability), and the shipped
 ## scenes, the right trees, have none. The trees are built outside the scene tree, so nothing of
 ## the game runs.
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
 const RecordingState := preload("res://tests/state_machine/fixtures/recording_state.gd")
 ## The model, checked in the scene tree (a skeleton modifier finds its skeleton only there).
 const MANNEQUIN := "res://scenes/mannequin/mannequin.tscn"

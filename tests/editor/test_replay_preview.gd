@@ -1,7 +1,8 @@
-extends UltraAnimTest
+extends AnimTest
 ## The editor's 3D preview, exercised without the editor: the pose goes on through a modifier
 ## (the bones' own poses stay untouched) and the frame's casts become lines.
 
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 const ReplayPreview := preload("res://addons/ultraversal/editor/replay_preview.gd")
 const MANNEQUIN := preload("res://scenes/mannequin/mannequin.tscn")
 

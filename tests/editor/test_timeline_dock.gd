@@ -1,7 +1,11 @@
-extends UltraTest
+extends ProjectTest
 ## The editor's replay dock and timeline, exercised without the editor: file opening, selection,
 ## live frames, and the timeline's geometry.
 
+const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayFile := preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 const TimelineDock := preload("res://addons/ultraversal/editor/timeline_dock.gd")
 const TimelineView := preload("res://addons/ultraversal/editor/timeline_view.gd")
 const PATH := "user://test_dock.uvreplay"

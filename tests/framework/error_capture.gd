@@ -1,4 +1,4 @@
-class_name UltraErrorCapture
+class_name ErrorCapture
 extends Logger
 ## Collects the engine errors logged while it is installed ([method OS.add_logger]).
 ##

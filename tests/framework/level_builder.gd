@@ -1,12 +1,12 @@
-class_name UltraTestLevel
+class_name LevelBuilder
 extends Node3D
 ## A level built by a test: exactly the geometry it needs, and a minimal player to put on it.
 ##
-## Add it with [method UltraTest.add_node], then add blocks; everything is on the world layer
-## (layer 1) and freed with the level. Blocks come from [UltraLevelGeometry], the same builder as
+## Add it with [method ProjectTest.add_node], then add blocks; everything is on the world layer
+## (layer 1) and freed with the level. Blocks come from [CourseGeometry], the same builder as
 ## the test course.
 ## [codeblock]
-## var level := add_node(UltraTestLevel.new()) as UltraTestLevel
+## var level := add_node(LevelBuilder.new()) as LevelBuilder
 ## level.add_floor()
 ## level.add_slope(20.0, Vector3(0, 0, -1))
 ## var player := level.add_player(Vector3(0, 1, -3))
@@ -21,14 +21,14 @@ const PLAYER_HEIGHT := 1.8
 
 ## A flat floor of [param size] (x, z) with its top at [param top_y].
 func add_floor(size: Vector2 = Vector2(40.0, 40.0), top_y: float = 0.0) -> StaticBody3D:
-	return UltraLevelGeometry.flat_floor(self, size, top_y)
+	return CourseGeometry.flat_floor(self, size, top_y)
 
 
 ## A static box of [param size] centred at [param center], turned by [param rotation] (radians).
 func add_box(
 	size: Vector3, center: Vector3, rotation_euler: Vector3 = Vector3.ZERO
 ) -> StaticBody3D:
-	return UltraLevelGeometry.box(self, size, Transform3D(Basis.from_euler(rotation_euler), center))
+	return CourseGeometry.box(self, size, Transform3D(Basis.from_euler(rotation_euler), center))
 
 
 ## A ramp rising at [param angle_degrees] forward (−Z) from [param start] (middle of its lower
@@ -36,19 +36,19 @@ func add_box(
 func add_slope(
 	angle_degrees: float, start: Vector3, length: float = 6.0, width: float = 2.0
 ) -> StaticBody3D:
-	return UltraLevelGeometry.slope(self, angle_degrees, start, length, width)
+	return CourseGeometry.slope(self, angle_degrees, start, length, width)
 
 
 ## A block [param height] tall standing on [param base] (middle of its footprint).
 func add_step(height: float, base: Vector3, size: Vector2 = Vector2(2.0, 1.0)) -> StaticBody3D:
-	return UltraLevelGeometry.step(self, height, base, size)
+	return CourseGeometry.step(self, height, base, size)
 
 
 ## A slab whose underside is [param clearance] above [param base], covering [param size].
 func add_ceiling(
 	clearance: float, base: Vector3, size: Vector2 = Vector2(2.0, 2.0)
 ) -> StaticBody3D:
-	return UltraLevelGeometry.ceiling(self, clearance, base, size)
+	return CourseGeometry.ceiling(self, clearance, base, size)
 
 
 ## A minimal [UltraPlayer] (a capsule, origin at the feet) at [param at], with the states in

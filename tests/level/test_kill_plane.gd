@@ -3,6 +3,8 @@ extends PlayerStatesTest
 ## still, in its initial state, with an event in its replay; the course's run timer starts over
 ## instead of counting a fall; a spawn under the plane is a configuration warning.
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
+const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 const COURSE := "res://scenes/levels/course.tscn"
 
 var _respawns: Array[Vector3] = []

@@ -1,11 +1,11 @@
-extends UltraTest
+extends ProjectTest
 ## The Crouching helper: stays crouched under a low ceiling or while crouch is held, stands up when
 ## there is room.
 
 const ProbeState := preload("res://tests/player/fixtures/probe_state.gd")
 const HoldCrouch := preload("fixtures/hold_crouch_ability.gd")
 
-var level: UltraTestLevel
+var level: LevelBuilder
 var player: UltraPlayer
 var crouched: ProbeState
 var crouching: UltraCrouchingHelper
@@ -14,7 +14,7 @@ var holder: HoldCrouch
 
 func before_each() -> void:
 	super()
-	level = add_node(UltraTestLevel.new()) as UltraTestLevel
+	level = add_node(LevelBuilder.new()) as LevelBuilder
 	level.add_floor()
 	level.add_ceiling(1.2, Vector3(0, 0, -5), Vector2(3.0, 3.0))
 

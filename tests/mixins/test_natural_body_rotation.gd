@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## NaturalBodyRotation: the pure rule (soft and hard thresholds, damping) and the helper turning a
 ## real player's body after its look.
 
@@ -71,7 +71,7 @@ func test_zero_smoothness_snaps() -> void:
 
 #region On a player
 func _build() -> void:
-	var level := add_node(UltraTestLevel.new()) as UltraTestLevel
+	var level := add_node(LevelBuilder.new()) as LevelBuilder
 	level.add_floor()
 	idle = ProbeState.new()
 	idle.name = "Idle"

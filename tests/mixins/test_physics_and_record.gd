@@ -1,15 +1,16 @@
-extends UltraTest
+extends ProjectTest
 ## The Physics and RecordPlayerProperties helpers: the body slides after the state's logic, and
 ## the next frame reads where it was.
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
 const ProbeState := preload("res://tests/player/fixtures/probe_state.gd")
 
-var level: UltraTestLevel
+var level: LevelBuilder
 
 
 func before_each() -> void:
 	super()
-	level = add_node(UltraTestLevel.new()) as UltraTestLevel
+	level = add_node(LevelBuilder.new()) as LevelBuilder
 	level.add_floor()
 
 
@@ -87,7 +88,7 @@ func test_physics_warns_on_a_body_that_cannot_slide() -> void:
 	var helper := UltraPhysicsHelper.new()
 	state.add_child(helper)
 	assert_eq(helper._get_helper_warnings(state).size(), 1)
-	var player := UltraTestLevel.make_player([] as Array[UltraState])
+	var player := LevelBuilder.make_player([] as Array[UltraState])
 	var other := ProbeState.new()
 	player.add_child(other)
 	var fine := UltraPhysicsHelper.new()

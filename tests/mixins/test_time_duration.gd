@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## The TimeDuration helper: countdown from enter, progress, elapsed, restart, and the progress a
 ## duck-typed reader finds on the state.
 
@@ -13,7 +13,7 @@ var time: UltraTimeDurationHelper
 
 func before_each() -> void:
 	super()
-	var level := add_node(UltraTestLevel.new()) as UltraTestLevel
+	var level := add_node(LevelBuilder.new()) as LevelBuilder
 	level.add_floor()
 	idle = ProbeState.new()
 	idle.name = "Idle"

@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## The test course has what it promises: slopes at their angles, steps at their heights, the low
 ## passage's clearance, the drops, all on the world layer, and a player finds its feet on it.
 
@@ -11,7 +11,7 @@ var player: UltraPlayer
 func before_each() -> void:
 	super()
 	course = add_scene(SCENE) as Node3D
-	player = UltraTestLevel.make_player()
+	player = LevelBuilder.make_player()
 	player.position = Vector3(0, 0, 5)
 	course.add_child(player)
 	await step_physics(2)

@@ -1,17 +1,18 @@
-extends UltraTest
+extends ProjectTest
 ## UltraPlayer's views and directions: velocity split, body yaw, look-relative movement, body
 ## space, the movement input's lifetime.
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
 const ProbeState := preload("fixtures/probe_state.gd")
 
-var level: UltraTestLevel
+var level: LevelBuilder
 var player: UltraPlayer
 var state: ProbeState
 
 
 func before_each() -> void:
 	super()
-	level = add_node(UltraTestLevel.new()) as UltraTestLevel
+	level = add_node(LevelBuilder.new()) as LevelBuilder
 	level.add_floor()
 	state = ProbeState.new()
 	state.name = "Probe"

@@ -1,11 +1,11 @@
 class_name PlayerStatesTest
-extends UltraTest
+extends ProjectTest
 ## Base of the player-state suites: the real player scene in a level the test builds, the state
 ## sequence it went through, and readers for its pose (feet, collider).
 
 const PLAYER_SCENE := "res://scenes/player/player.tscn"
 
-var level: UltraTestLevel
+var level: LevelBuilder
 var player: ParkourPlayer
 ## Every state the player entered, in order (the first one included).
 var states: Array[String] = []
@@ -24,7 +24,7 @@ func before_each() -> void:
 	hands = [Vector3.ZERO, Vector3.ZERO]
 	skeleton_updates = 0
 	StateMachine.state_switched.connect(_on_switched)
-	level = add_node(UltraTestLevel.new()) as UltraTestLevel
+	level = add_node(LevelBuilder.new()) as LevelBuilder
 
 
 func after_each() -> void:

@@ -2,6 +2,7 @@ extends LedgeStatesTest
 ## ClimbUp and the two climbs: onto the top standing or crouched, refused under a ceiling, and
 ## Drop with its no-catch window.
 
+const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 const TOP := 2.2
 
 

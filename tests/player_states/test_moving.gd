@@ -1,6 +1,8 @@
 extends PlayerStatesTest
 ## Moving: walking and running speeds, the gait blend, stopping, walls.
 
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+
 var _phases: Array[int] = []
 
 

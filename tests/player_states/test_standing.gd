@@ -1,6 +1,8 @@
 extends PlayerStatesTest
 ## Default: standing on slopes and edges, and the body turning after the look.
 
+const UltraFloorMatrix := preload("res://addons/ultraversal/casts/ultra_floor_matrix.gd")
+
 
 func test_on_a_20_degree_slope_the_feet_touch_and_the_body_does_not_slide() -> void:
 	level.add_floor()

@@ -1,5 +1,8 @@
-extends UltraTest
+extends ProjectTest
 ## UltraReplay as the debug replay's ring buffer: bounded, oldest dropped, order kept.
+
+const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 
 
 func _frame(number: int) -> UltraReplayFrame:

@@ -7,6 +7,12 @@ extends PlayerStatesTest
 ## debug data, infinities and NaN in vectors and floats, truncations, flipped bits, huge declared
 ## lengths, deep nesting, empty and missing keys. The same seed gives the same mutants.
 
+const UltraFrameDrawer := preload("res://addons/ultraversal/debug_draw/ultra_frame_drawer.gd")
+const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
+const UltraReplayFile := preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 const ReplayPreview := preload("res://addons/ultraversal/editor/replay_preview.gd")
 const TimelineDock := preload("res://addons/ultraversal/editor/timeline_dock.gd")
 const MANNEQUIN := preload("res://scenes/mannequin/mannequin.tscn")
@@ -478,7 +484,7 @@ func _try(mutant: Mutant, path: String) -> String:
 		var file := FileAccess.open_compressed(path, FileAccess.WRITE, FileAccess.COMPRESSION_ZSTD)
 		file.store_buffer(mutant.bytes)
 		file.close()
-	var capture := UltraErrorCapture.new()
+	var capture := ErrorCapture.new()
 	OS.add_logger(capture)
 	var problem := await _read_everywhere(path)
 	OS.remove_logger(capture)

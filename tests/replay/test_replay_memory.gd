@@ -1,7 +1,10 @@
-extends UltraTest
+extends ProjectTest
 ## The debug replay's memory: a full ring buffer's size must not follow how many casts its frames
 ## made (the cause of the static memory creeping up during long play: every cast was kept as an
 ## object of ~1.7 KB for 30 s, so a cast-heavy half minute took megabytes more).
+
+const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 
 ## Frames in the ring buffer of the test.
 const FRAMES := 300

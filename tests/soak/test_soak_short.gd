@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## The short soak of `make test`: 36 s of seeded random play on the course ([CourseSoak]; `make
 ## soak` plays ten minutes). No engine or script error, no NaN in the body or a bone, never below
 ## the kill plane for more than a moment, the node count constant, the static memory flat once

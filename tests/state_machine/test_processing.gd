@@ -1,8 +1,9 @@
-extends UltraTest
+extends ProjectTest
 ## The StateMachine processes only what has work to do: a component's engine callbacks run only
 ## when its script overrides the per-frame virtuals or a hook waits, helpers hook only the slots
 ## they fill in, and look-ups by script follow components and helpers coming and going.
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
 const RecordingAbility := preload("fixtures/recording_ability.gd")
 const OtherState := preload("fixtures/other_state.gd")
 const RecordingState := preload("fixtures/recording_state.gd")

@@ -1,7 +1,8 @@
-extends UltraTest
+extends ProjectTest
 ## The StateMachine's rules: one active state, switches and their data, queue policies, abilities,
 ## hook order and errors that change nothing.
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
 const EventLog := preload("fixtures/event_log.gd")
 const RecordingState := preload("fixtures/recording_state.gd")
 const OtherState := preload("fixtures/other_state.gd")

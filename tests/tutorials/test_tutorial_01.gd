@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Tutorial 01 played headless with scripted input at 60 Hz: the capsule walks, jumps, falls and
 ## lands, and the state machine goes through the states the tutorial describes.
 

@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Tutorial 04 (torso and head) and its pose gallery: presets and sliders pose the real
 ## mannequin, the gallery shows the seven thesis poses, the tours name their pictures.
 

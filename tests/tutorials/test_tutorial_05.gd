@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Tutorial 05 (limb IK): the mannequin's left arm reaches the draggable target, the keys move
 ## it and spin the elbow, the debug lines draw the solve, the tour names its pictures.
 

@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Tutorial 06 played headless at 60 Hz: the walker's gait advances with its speed, faster when
 ## running, and the mannequin's feet follow the gait — the stance foot on the belt, the swing
 ## foot lifted mid-step. Feet are read during [signal Skeleton3D.skeleton_updated], when the

@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Tutorial 07 played headless at 60 Hz: keys 1–4 switch the player's state, each state enables
 ## its own shape owners and disables the others, the colliders are lower while crouched,
 ## sliding and crawling (measured with rays against the player's physics body), and the

@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Tutorial 08 played headless at 60 Hz: keys 1–4 teleport to the stations, each station's move
 ## happens with scripted input (a vault, a roll out of a hard landing, a slide under the bar, a
 ## crawl into the vent), and the casts that decided it are drawn.

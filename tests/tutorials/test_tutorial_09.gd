@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Tutorial 09 headless: a vault refused at the ridge is in the debug replay, with the ray that
 ## refused it, and the replay opens at that frame with the overlay describing the ray.
 

@@ -1,4 +1,4 @@
-extends UltraTest
+extends ProjectTest
 ## Tutorial 10 played headless at 60 Hz: keys 1–8 teleport to the stations, and each station's
 ## move happens with scripted input: catches at 1.6, 2.2 and 3.0 m (from the box) and none at
 ## 4.0 m, a hard catch that swings, clinging that turns into hanging over the overhang, a shimmy

@@ -9,6 +9,7 @@ extends Node3D
 ## figures 2.5 and 2.7. The mannequin is not in an entity, so it applies no animation channels:
 ## this script poses its animators directly.
 
+const UltraDamping := preload("res://addons/ultraversal/drivers/interpolation/ultra_damping.gd")
 const ThesisPoses := preload("thesis_poses.gd")
 
 ## The tutorial's own actions (registered by [method ensure_actions] when missing) and their

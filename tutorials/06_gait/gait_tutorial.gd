@@ -6,6 +6,7 @@ extends Node3D
 ## to the mannequin's channels. This script only runs the treadmill belt, the slider and the
 ## read-outs: the dial (the gait state) and the pose's numbers.
 
+const UltraGaitPose := preload("res://addons/ultraversal/gait/ultra_gait_pose.gd")
 const Walker := preload("walker.gd")
 const GaitDial := preload("gait_dial.gd")
 

@@ -12,6 +12,8 @@ extends UltraState
 ## Positions are body-local (x right, y up, −z forward; the sole of a foot is 0.08 m below its
 ## target, the ankle).
 
+const UltraDamping := preload("res://addons/ultraversal/drivers/interpolation/ultra_damping.gd")
+
 @export_group("Core")
 ## Core (pelvis) offset up, in metres (negative: lower).
 @export_range(-1.0, 0.5, 0.01, "suffix:m") var core_y_offset := 0.0
@@ -33,7 +35,7 @@ extends UltraState
 @export var right_hand := Vector3(0.25, 0.95, 0.0)
 @export_group("")
 
-## How fast the body blends into this pose (halvings per second, as [UltraDamping]).
+## How fast the body blends into this pose (halvings per second, as [code]UltraDamping[/code]).
 @export_range(0.0, 40.0, 0.5, "or_greater", "suffix:1/s") var smoothness := 8.0
 
 

@@ -3,12 +3,14 @@ extends Node3D
 ## sign saying what to press and which casts decide it, and the player's casts drawn live.
 ##
 ## Every physics frame the player's casts ([method UltraPlayer.get_last_frame_casts], sent by
-## [signal UltraPlayer.frame_casts_finished]) are drawn with [method UltraFrameDrawer.draw_cast]:
+## [signal UltraPlayer.frame_casts_finished]) are drawn with [code]UltraFrameDrawer.draw_cast()[/code]:
 ## green when a cast did what it was meant to (hit when a hit was intended, miss otherwise),
 ## red when not. When a move starts or ends, the casts of the deciding frame stay drawn for
 ## [constant DECISION_SECONDS], so you can look at why it happened. Keys 1–4 teleport to the
 ## stations. The vault and roll stations are a small copy of [ParkourLine]; the slide bar and
 ## the vent are the course section [code]parkour_slide_crawl.tscn[/code].
+
+const UltraFrameDrawer := preload("res://addons/ultraversal/debug_draw/ultra_frame_drawer.gd")
 
 ## The moves the stations show: a switch into or out of one of them keeps its casts drawn.
 const MOVES: Array[String] = ["Vaulting", "Rolling", "Sliding", "Crawling"]
@@ -213,7 +215,7 @@ static func summarize(records: Array[UltraCastRecord]) -> String:
 	return "-" if parts.is_empty() else "  ".join(parts)
 
 
-## Draws [param records] with [UltraFrameDrawer] for [param duration] seconds (0: one frame).
+## Draws [param records] with [code]UltraFrameDrawer[/code] for [param duration] seconds (0: one frame).
 ## [br]The frame drawer keeps a sweep (a motion cast) at least half a second, so its travelling
 ## copy can be seen; drawn live, one a frame, they would pile up behind the body (the crawl's
 ## stand-up sweep), so a live sweep is drawn for this frame only, start, end and path.
@@ -266,22 +268,22 @@ func _build_vault_and_roll() -> void:
 	var geometry := Node3D.new()
 	geometry.name = "Geometry"
 	add_child(geometry)
-	UltraLevelGeometry.flat_floor(geometry, Vector2(34.0, 36.0), 0.0, Vector2(7.0, -6.0))
-	UltraLevelGeometry.box(
+	CourseGeometry.flat_floor(geometry, Vector2(34.0, 36.0), 0.0, Vector2(7.0, -6.0))
+	CourseGeometry.box(
 		geometry,
 		Vector3(3.0, 1.0, 1.5),
 		Transform3D(Basis.IDENTITY, Vector3(VAULT_X, 0.5, VAULT_BOX_Z - 0.75)),
 		Color(0.55, 0.5, 0.42),
 		"VaultBox"
 	)
-	UltraLevelGeometry.box(
+	CourseGeometry.box(
 		geometry,
 		Vector3(3.0, 1.0, 0.2),
 		Transform3D(Basis.IDENTITY, Vector3(VAULT_X, 0.5, VAULT_WALL_Z - 0.1)),
 		Color(0.55, 0.5, 0.42),
 		"VaultWall"
 	)
-	UltraLevelGeometry.box(
+	CourseGeometry.box(
 		geometry,
 		Vector3(3.0, TOWER_HEIGHT, 3.0),
 		Transform3D(Basis.IDENTITY, Vector3(ROLL_X, TOWER_HEIGHT * 0.5, 0.0)),

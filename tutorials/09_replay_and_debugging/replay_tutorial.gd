@@ -3,6 +3,9 @@ extends Node3D
 ## cannot — and the player with its debug replay. Jump at the ridge, then find out why no vault
 ## happened: live with F4, in the replay with F5, or in the editor's Replay dock after F6.
 
+const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 const PLAYER := preload("res://scenes/player/player.tscn")
 const GRID := preload("res://scenes/materials/grid.gdshader")
 ## Where [method save_replay] writes the replay (F6 writes timestamped files next to it).

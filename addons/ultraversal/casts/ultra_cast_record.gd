@@ -20,6 +20,8 @@ enum Kind {
 	MOTION,  ## A shape swept from [member transform] along [member motion].
 }
 
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+
 ## A name for debugging and the replay (for example [code]"floor_matrix/4"[/code]).
 var id: String
 ## The kind of query.

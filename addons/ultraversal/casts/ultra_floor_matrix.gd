@@ -1,4 +1,3 @@
-class_name UltraFloorMatrix
 extends RefCounted
 ## Where the feet can stand: 9 vertical rays around the body and the thesis' choice of a pair of
 ## cells for the feet (state Default, [3.2.1]).
@@ -28,6 +27,8 @@ enum Choice {
 	DIAGONAL_PAIR,  ## A pair of cells at 45° to the body's axes.
 	ORTHOGONAL_PAIR,  ## A pair of cells on the body's axes (left/right or front/back).
 }
+
+const UltraFloorMatrix := preload("res://addons/ultraversal/casts/ultra_floor_matrix.gd")
 
 ## The choices' names, by choice (for the debug text).
 const CHOICE_NAMES: PackedStringArray = ["NONE", "CENTRE", "DIAGONAL_PAIR", "ORTHOGONAL_PAIR"]

@@ -1,4 +1,3 @@
-class_name UltraRayArrayResult
 extends RefCounted
 ## What a ray array found: one [UltraRayArrayResult.Ray] per ray of the grid, and the questions the
 ## states ask of them (did all hit, is any surface too steep, which contact is highest …).
@@ -11,6 +10,8 @@ extends RefCounted
 ##     switch_state(Crouching)
 ## var highest := row.ordered_by_y()[0]
 ## [/codeblock]
+
+const UltraRayArrayResult := preload("res://addons/ultraversal/casts/ultra_ray_array_result.gd")
 
 
 ## One ray of the array and its cast.

@@ -1,4 +1,3 @@
-class_name UltraColliderRegistration
 extends RefCounted
 ## The shape owners that a collider or a collider set created on one body, and the calls that
 ## drive them: [method update], [method enable], [method disable], [method unregister].

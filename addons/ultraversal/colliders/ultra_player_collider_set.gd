@@ -5,8 +5,12 @@ extends Resource
 ## torso while standing, a low box while sliding.
 ##
 ## [method register] gives a body one shape owner per collider, all held by the returned
-## [UltraColliderRegistration] (update, enable, disable). A state uses it through an
+## [code]UltraColliderRegistration[/code] (update, enable, disable). A state uses it through an
 ## [UltraCollidersHelper]: registered and disabled when ready, enabled on enter, disabled on exit.
+
+const UltraColliderRegistration := preload(
+	"res://addons/ultraversal/colliders/ultra_collider_registration.gd"
+)
 
 ## The colliders of the set.
 @export var colliders: Array[UltraPlayerCollider] = []:

@@ -4,6 +4,10 @@ extends Node3D
 ## casts as lines (green: did what was meant, red: did not). It is added to the edited scene
 ## without an owner, so it is never saved into the scene file.
 
+const UltraFrameDrawer := preload("res://addons/ultraversal/debug_draw/ultra_frame_drawer.gd")
+const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+
 ## The model the pose is shown on (a scene with a Skeleton3D).
 var model_scene: PackedScene
 

@@ -10,6 +10,11 @@ signal live_recording_toggled(recording: bool)
 ## Emitted when the user asks the running game to save its captured span.
 signal live_save_requested
 
+const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
+const UltraReplayFile := preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 const TimelineView := preload("timeline_view.gd")
 
 ## The replay shown (a file's, or the frames streamed from the running game).

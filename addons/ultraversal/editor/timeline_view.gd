@@ -1,12 +1,14 @@
 @tool
 extends Control
-## The replay timeline, drawn from an [UltraTimelineModel]: the state as coloured spans, a row per
+## The replay timeline, drawn from an [code]UltraTimelineModel[/code]: the state as coloured spans, a row per
 ## ability and per held input, markers for switches (white), errors (red) and events such as a
 ## respawn (an amber diamond), and the playhead.
 ## Click or drag to pick a frame.
 
 ## Emitted when the user picks a frame (click or drag).
 signal frame_selected(index: int)
+
+const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 
 ## Height of one track, in pixels.
 const ROW := 18.0

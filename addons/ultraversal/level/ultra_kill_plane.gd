@@ -26,6 +26,8 @@ extends Node3D
 ## Emitted after [param body] was put back; [param fell_at] is where it was below the plane.
 signal respawned(body: Node3D, fell_at: Vector3)
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
+
 ## The replay event's prefix (the timeline marks frames whose events start with it).
 const EVENT_PREFIX := "respawn"
 ## Physics priority: after the StateMachine's queued switches, before the replay recorders.

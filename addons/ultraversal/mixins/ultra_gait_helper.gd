@@ -18,6 +18,8 @@ extends UltraPlayerHelper
 ## gait.animate_hands(animator)
 ## [/codeblock]
 
+const UltraGaitPose := preload("res://addons/ultraversal/gait/ultra_gait_pose.gd")
+
 @export_group("Animations")
 ## The walk cycle (blend weight 0).
 @export var walk_animation: UltraGaitAnimation:

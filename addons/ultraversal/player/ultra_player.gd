@@ -27,6 +27,10 @@ signal frame_casts_finished(records: Array[UltraCastRecord])
 ## Emitted when the model publishes new body-part transforms ([method set_body_slots]).
 signal body_slots_updated(slots: Dictionary)
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
+const UltraFloorMatrix := preload("res://addons/ultraversal/casts/ultra_floor_matrix.gd")
+const UltraRayArrayResult := preload("res://addons/ultraversal/casts/ultra_ray_array_result.gd")
+
 ## Physics priority of the node that closes the frame's cast list: after the StateMachine applied
 ## queued switches (its priority is [code]1 << 30[/code]) and after code that reads the frame late.
 const CAST_CLEAR_PRIORITY := (1 << 30) + 100
@@ -346,7 +350,7 @@ func ray_cast_array_at(config: UltraRayArrayConfig, frame: Transform3D) -> Ultra
 
 
 ## The floor under the body's feet: 9 rays from [param from_y] to [param to_y] metres relative
-## to the body, 8 of them on a circle of diameter [param stance_width] (see [UltraFloorMatrix]).
+## to the body, 8 of them on a circle of diameter [param stance_width] (see [code]UltraFloorMatrix[/code]).
 func floor_matrix(
 	stance_width: float,
 	from_y: float,

@@ -21,6 +21,8 @@ signal error_reported(entity: Node, message: String)
 ## Emitted when an entity started (its first state entered).
 signal entity_started(entity: Node)
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
+
 ## Physics priority of this autoload: it runs after every ordinary node of the frame.
 const PHYSICS_PRIORITY := 1 << 30
 
@@ -371,7 +373,7 @@ func toggle_ability(entity: Node, target: Variant, _initiator: Object = null) ->
 
 #region Logging
 ## Turns logging of [param entity]'s switches on or off (also: metadata
-## [constant UltraEntity.LOG_META] on the entity).
+## [code]UltraEntity.LOG_META[/code] on the entity).
 func set_switch_logging(entity: Node, enabled: bool) -> void:
 	var record := _record_or_error(entity, "set_switch_logging")
 	if record != null:

@@ -37,11 +37,12 @@ enum QueuePolicy {
 	ERROR,  ## Report an error and keep the switch queued first.
 }
 
+const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")
 const StateMachineScript := preload("state_machine.gd")
 const _AUTOLOAD_PATH := ^"/root/StateMachine"
 
 ## The entity this component belongs to: the nearest ancestor in the group
-## [constant UltraEntity.GROUP].
+## [code]UltraEntity.GROUP[/code].
 var entity: Node:
 	get:
 		return _entity

@@ -1,5 +1,4 @@
 @tool
-class_name UltraEntity
 extends RefCounted
 ## Marks a node as an entity: the owner of the states and abilities the StateMachine runs.
 ##

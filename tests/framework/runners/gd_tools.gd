@@ -1,5 +1,5 @@
 extends GdToolsTest
-## UltraTest's parent when gd-tools runs the suites: GdToolsTest, speaking GUT 9's vocabulary.
+## ProjectTest's parent when gd-tools runs the suites: GdToolsTest, speaking GUT 9's vocabulary.
 ##
 ## The suites are written against GUT's [code]GutTest[/code] API. gd-tools 0.9.0 shares most of
 ## it; this adapter adds the GUT names gd-tools lacks ([method assert_string_contains],
@@ -7,7 +7,7 @@ extends GdToolsTest
 ## [method pass_test], [method fail_test], [method pending]), gives [method assert_is] GUT's
 ## meaning, and makes [method assert_eq] / [method assert_ne] refuse to compare different types
 ## as GUT does, so a suite that passes here passes under GUT. [code]make test[/code] points the
-## generated [code]tests/framework/selected/ultra_test_base.gd[/code] here when GUT is not
+## generated [code]tests/framework/selected/project_test_base.gd[/code] here when GUT is not
 ## installed. Its folder holds a [code].gdignore[/code]: the editor does not compile it while
 ## gd-tools' addon is not deployed.
 

@@ -6,6 +6,8 @@ extends UltraVector3DriverFunction
 ##
 ## [code]a' = lerp_angle(a, b, 1 − 2^(−Δt·λ))[/code] per component.
 
+const UltraDamping := preload("res://addons/ultraversal/drivers/interpolation/ultra_damping.gd")
+
 ## λ: how many times a second each angle's distance to its target halves (0 snaps).
 @export_range(0.0, 30.0, 0.001, "or_greater", "suffix:1/s") var smoothness := 20.0:
 	set(value):
