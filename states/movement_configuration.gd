@@ -3,7 +3,7 @@ class_name ParkourMovementConfiguration
 extends Resource
 ## How one gait moves (MovementConfiguration [3.2.2]): the walk and the run each have one.
 ##
-## Speeds in m/s, smoothness values are [code]UltraDamping[/code] rates (halvings per second).
+## Speeds in m/s, smoothness values are UltraDamping rates (halvings per second).
 
 @export_group("Speed")
 ## The top speed on flat ground, m/s.

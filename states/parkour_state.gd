@@ -50,7 +50,7 @@ func velocity_to_height(y: float, delta: float) -> float:
 	return 0.0 if delta <= 0.0 else (y - player.global_position.y) / delta
 
 
-## [param current] damped towards [param target] ([code]UltraDamping[/code]: λ halvings per second).
+## [param current] damped towards [param target] (UltraDamping: λ halvings per second).
 static func damp_vector2(
 	current: Vector2, target: Vector2, smoothness: float, delta: float
 ) -> Vector2:

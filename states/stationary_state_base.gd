@@ -2,7 +2,7 @@
 class_name ParkourStationaryState
 extends ParkourState
 ## Base of the states that stand still (Default, Crouching; [3.2.1]): the speed damps to zero
-## and the feet find the floor with a [code]UltraFloorMatrix[/code].
+## and the feet find the floor with a UltraFloorMatrix.
 ##
 ## Every physics frame: [code]velocity_h[/code] damps to zero ([member stop_smoothness]), nine
 ## rays build the floor matrix, the body's height becomes the mean of the two feet's floor

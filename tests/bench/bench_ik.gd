@@ -2,7 +2,7 @@ extends SceneTree
 ## Benchmarks of the limb IK and the player model's animators.
 ##
 ## Prints [code]BENCH <name> <value> <unit>[/code] lines (and [code]#[/code] notes):
-## [br]- [code]ik_solve_gdscript[/code]: one [code]UltraLimbIK.solve()[/code] call, pure math.
+## [br]- [code]ik_solve_gdscript[/code]: one UltraLimbIK.solve() call, pure math.
 ## [br]- [code]ik_solve_native_twoboneik3d[/code]: one skeleton update by Godot's native
 ## [TwoBoneIK3D] on the mannequin's left arm. A native solve cannot be called on its own, so
 ## this is timed inside the skeleton update: from a marker modifier placed first to the IK's

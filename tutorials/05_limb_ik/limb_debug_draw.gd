@@ -5,7 +5,7 @@ extends MeshInstance3D
 ## cross) and the bend vector from the base to the elbow (magenta), of length h. Lines are
 ## thin tubes (a plain line is one pixel wide).
 ##
-## It reads [member UltraLimbAnimator.pose] (the [code]UltraLimbPose[/code] of the last skeleton update,
+## It reads [member UltraLimbAnimator.pose] (the UltraLimbPose of the last skeleton update,
 ## in the skeleton's space) every frame and rebuilds one [ImmediateMesh]. The elbow base is the
 ## elbow projected on the limb vector: [code]elbow_base = lerp(root, end, weight)[/code], and
 ## [code]elbow = elbow_base + bend_direction · h[/code].

@@ -35,7 +35,7 @@ const UltraGaitPose := preload("res://addons/ultraversal/gait/ultra_gait_pose.gd
 @export_range(0.1, 15.0, 0.05, "or_greater", "suffix:m/s") var run_top_speed := 5.0
 ## Step length at speed 0 (x) and at [member run_top_speed] (y), linear between.
 @export var step_length_range := Vector2(0.35, 0.95)
-## How fast the speed follows [member target_speed] (halvings per second, as [code]UltraDamping[/code]).
+## How fast the speed follows [member target_speed] (halvings per second, as UltraDamping).
 @export_range(0.0, 30.0, 0.1, "or_greater", "suffix:1/s") var speed_smoothness := 3.0
 
 @export_group("Body")

@@ -35,7 +35,7 @@ const UltraDamping := preload("res://addons/ultraversal/drivers/interpolation/ul
 @export var right_hand := Vector3(0.25, 0.95, 0.0)
 @export_group("")
 
-## How fast the body blends into this pose (halvings per second, as [code]UltraDamping[/code]).
+## How fast the body blends into this pose (halvings per second, as UltraDamping).
 @export_range(0.0, 40.0, 0.5, "or_greater", "suffix:1/s") var smoothness := 8.0
 
 

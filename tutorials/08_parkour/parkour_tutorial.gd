@@ -3,7 +3,7 @@ extends Node3D
 ## sign saying what to press and which casts decide it, and the player's casts drawn live.
 ##
 ## Every physics frame the player's casts ([method UltraPlayer.get_last_frame_casts], sent by
-## [signal UltraPlayer.frame_casts_finished]) are drawn with [code]UltraFrameDrawer.draw_cast()[/code]:
+## [signal UltraPlayer.frame_casts_finished]) are drawn with UltraFrameDrawer.draw_cast():
 ## green when a cast did what it was meant to (hit when a hit was intended, miss otherwise),
 ## red when not. When a move starts or ends, the casts of the deciding frame stay drawn for
 ## [constant DECISION_SECONDS], so you can look at why it happened. Keys 1–4 teleport to the
@@ -215,7 +215,7 @@ static func summarize(records: Array[UltraCastRecord]) -> String:
 	return "-" if parts.is_empty() else "  ".join(parts)
 
 
-## Draws [param records] with [code]UltraFrameDrawer[/code] for [param duration] seconds (0: one frame).
+## Draws [param records] with UltraFrameDrawer for [param duration] seconds (0: one frame).
 ## [br]The frame drawer keeps a sweep (a motion cast) at least half a second, so its travelling
 ## copy can be seen; drawn live, one a frame, they would pile up behind the body (the crawl's
 ## stand-up sweep), so a live sweep is drawn for this frame only, start, end and path.

@@ -7,7 +7,7 @@ extends Node3D
 ## The geometry is the course's climbing section ([code]scenes/levels/parkour_climbing.tscn[/code],
 ## with its own floor). Every physics frame the player's casts
 ## ([method UltraPlayer.get_last_frame_casts], sent by [signal UltraPlayer.frame_casts_finished])
-## are drawn with [code]UltraFrameDrawer.draw_cast()[/code]: green when a cast did what it was meant
+## are drawn with UltraFrameDrawer.draw_cast(): green when a cast did what it was meant
 ## to, red when not. When a ledge move starts or ends, the casts of the deciding frame stay drawn
 ## for [constant DECISION_SECONDS]. Keys 1–8 teleport to the stations.
 
@@ -263,7 +263,7 @@ static func summarize(records: Array[UltraCastRecord]) -> String:
 	return "-" if parts.is_empty() else "  ".join(parts)
 
 
-## Draws [param records] with [code]UltraFrameDrawer[/code] for [param duration] seconds (0: one frame).
+## Draws [param records] with UltraFrameDrawer for [param duration] seconds (0: one frame).
 ## [br]A live sweep (a motion cast) is drawn for this frame only, start, end and path (the frame
 ## drawer would keep each one half a second and they would pile up behind the body).
 static func draw_casts(records: Array[UltraCastRecord], duration: float = 0.0) -> void:

@@ -2,12 +2,12 @@
 @icon("res://addons/ultraversal/icons/animator.svg")
 class_name UltraLimbAnimator
 extends UltraModelAnimator
-## Puts the end of a three-bone limb (hand or foot) on a target with [code]UltraLimbIK[/code] [2.4.3].
+## Puts the end of a three-bone limb (hand or foot) on a target with UltraLimbIK [2.4.3].
 ##
 ## The limb is its upper bone (upper arm, thigh), lower bone (forearm, shin) and end bone
 ## (hand, foot). The middle joint bends toward [member bend_vector], spun about the limb by
 ## [member joint_spin_angle] and turned with the torso's yaw. The end bone turns by
-## [member end_rotation] in [code]UltraLimbIK.EndMode[/code] global mode (a rotation in the model's
+## [member end_rotation] in UltraLimbIK.EndMode global mode (a rotation in the model's
 ## space from the end bone's rest orientation) or local mode (on top of the lower bone).
 ## [br][br]Bone frames: each bone's [code]+Y[/code] points to its child (Godot's convention;
 ## other directions are corrected from the rest pose) and the middle joint folds about the

@@ -5,7 +5,7 @@ extends Resource
 ## sits, how long the rays are, and how many there are along X and Z.
 ##
 ## [method UltraPlayer.ray_cast_array] casts it from the player's
-## [member UltraPlayer.body_transform] and returns an [code]UltraRayArrayResult[/code]. Every ray starts at
+## [member UltraPlayer.body_transform] and returns an UltraRayArrayResult. Every ray starts at
 ## [code]position + basis · (x_offset, 0, z_offset)[/code] and goes [member length] metres along
 ## [code]basis · DOWN[/code], where [code]basis = Basis.from_euler(rotation)[/code].
 ## [codeblock]

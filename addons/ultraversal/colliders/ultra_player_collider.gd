@@ -9,7 +9,7 @@ extends Resource
 ## where [code]slot_transform[/code] is the body part's transform relative to the body (identity
 ## for [constant Slot.NONE] or a slot the model has not published).
 ## [br][br]A collider is a shared [Resource]: one [code].tres[/code] can serve many players. What
-## belongs to one body — its shape owner — lives in the [code]UltraColliderRegistration[/code] that
+## belongs to one body — its shape owner — lives in the UltraColliderRegistration that
 ## [method register] returns, not here.
 ## [codeblock]
 ## var registration := collider.register(player)   # a disabled shape owner on the player
@@ -107,7 +107,7 @@ func transform_for(slots: Dictionary) -> Transform3D:
 
 
 ## Creates a shape owner for this collider on [param body], disabled, at the body's origin
-## until [code]UltraColliderRegistration.update()[/code]; returns the registration that owns it.
+## until UltraColliderRegistration.update(); returns the registration that owns it.
 func register(body: CollisionObject3D) -> UltraColliderRegistration:
 	var registration := UltraColliderRegistration.new(body)
 	registration.add(self)

@@ -5,7 +5,7 @@ extends Resource
 ## torso while standing, a low box while sliding.
 ##
 ## [method register] gives a body one shape owner per collider, all held by the returned
-## [code]UltraColliderRegistration[/code] (update, enable, disable). A state uses it through an
+## UltraColliderRegistration (update, enable, disable). A state uses it through an
 ## [UltraCollidersHelper]: registered and disabled when ready, enabled on enter, disabled on exit.
 
 const UltraColliderRegistration := preload(

@@ -20,7 +20,7 @@ const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timel
 	set(value):
 		recorder = value
 		update_configuration_warnings()
-## Whether the live frame is also drawn in the world ([code]UltraFrameDrawer[/code]).
+## Whether the live frame is also drawn in the world (UltraFrameDrawer).
 @export var draw_live := false
 
 ## The frame shown last.

@@ -122,7 +122,7 @@ static func cast_near(
 	return best
 
 
-## A Vector3 from plain data ([x, y, z] of finite numbers, [code]UltraReplayData.vector3()[/code]), or
+## A Vector3 from plain data ([x, y, z] of finite numbers, UltraReplayData.vector3()), or
 ## [param fallback].
 static func vector(value: Variant, fallback: Vector3) -> Vector3:
 	return UltraReplayData.vector3(value, fallback)

@@ -1,6 +1,6 @@
 @tool
 extends Control
-## The replay timeline, drawn from an [code]UltraTimelineModel[/code]: the state as coloured spans, a row per
+## The replay timeline, drawn from an UltraTimelineModel: the state as coloured spans, a row per
 ## ability and per held input, markers for switches (white), errors (red) and events such as a
 ## respawn (an amber diamond), and the playhead.
 ## Click or drag to pick a frame.

@@ -5,7 +5,7 @@ extends Resource
 ## A curve whose value is followed with frame-rate independent damping instead of set outright.
 ##
 ## [method sample_damped] returns [code]lerp(current, curve(offset), 1 − 2^(−Δt·λ))[/code]
-## (λ = [member smoothness], halvings per second, as [code]UltraDamping[/code]); with
+## (λ = [member smoothness], halvings per second, as UltraDamping); with
 ## [code]dampen = false[/code], or a smoothness of 0, it returns the curve's value itself.
 
 const UltraDamping := preload("res://addons/ultraversal/drivers/interpolation/ultra_damping.gd")

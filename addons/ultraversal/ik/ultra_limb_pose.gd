@@ -1,5 +1,5 @@
 extends RefCounted
-## The result of one [code]UltraLimbIK.solve()[/code]: joint positions and the two bone rotations.
+## The result of one UltraLimbIK.solve(): joint positions and the two bone rotations.
 ##
 ## Positions are in the space of the solver's input (the skeleton's space for the animators).
 ## The rotations are the bones' rotations in that space, in the solver's canonical bone frame:

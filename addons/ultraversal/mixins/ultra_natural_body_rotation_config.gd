@@ -21,14 +21,14 @@ var head_follow_angle_hard_threshold := deg_to_rad(80.0):
 		head_follow_angle_hard_threshold = value
 		emit_changed()
 ## λ of the turn's angle damping: how many times a second the body halves its remaining turn
-## (0: at once). See [code]UltraDamping[/code].
+## (0: at once). See UltraDamping.
 @export_range(0.0, 60.0, 0.1, "or_greater", "suffix:1/s") var rotation_smoothness := 10.0:
 	set(value):
 		rotation_smoothness = value
 		emit_changed()
 
 
-## Frame-rate independent angle damping the short way: [code]UltraDamping.damp_angle()[/code].
+## Frame-rate independent angle damping the short way: UltraDamping.damp_angle().
 static func damp_angle(from: float, to: float, smoothness: float, delta: float) -> float:
 	return UltraDamping.damp_angle(from, to, smoothness, delta)
 

@@ -350,7 +350,7 @@ func ray_cast_array_at(config: UltraRayArrayConfig, frame: Transform3D) -> Ultra
 
 
 ## The floor under the body's feet: 9 rays from [param from_y] to [param to_y] metres relative
-## to the body, 8 of them on a circle of diameter [param stance_width] (see [code]UltraFloorMatrix[/code]).
+## to the body, 8 of them on a circle of diameter [param stance_width] (see UltraFloorMatrix).
 func floor_matrix(
 	stance_width: float,
 	from_y: float,

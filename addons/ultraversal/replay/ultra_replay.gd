@@ -3,7 +3,7 @@ extends RefCounted
 ##
 ## With a capacity (the debug replay's ring buffer: 1800 frames, 30 s at 60 Hz) pushing a frame
 ## past it drops the oldest, so memory stays bounded however long the game runs. Frames are kept
-## as they were recorded (exact); [code]UltraReplayFile[/code] writes and reads them. A loaded replay keeps
+## as they were recorded (exact); UltraReplayFile writes and reads them. A loaded replay keeps
 ## its frames encoded and decodes one when it is asked for ([method get_frame]), so a 30-minute
 ## file loads in a fraction of a second and any frame is a seek away.
 
@@ -26,7 +26,7 @@ var dropped_frames := 0
 ## The last decoding problem of [method get_frame] ("" when none).
 var last_error := ""
 
-## Frames oldest-first in ring order: [code]UltraReplayFrame[/code]s, or encoded records (PackedByteArray)
+## Frames oldest-first in ring order: UltraReplayFrames, or encoded records (PackedByteArray)
 ## decoded on demand.
 var _frames: Array = []
 ## Ring storage start (index of the oldest frame in [member _frames]) when bounded and full.
@@ -52,7 +52,7 @@ func push_frame(frame: UltraReplayFrame) -> void:
 	_push(frame)
 
 
-## Appends an encoded frame record (decoded when read); used by [code]UltraReplayFile[/code].
+## Appends an encoded frame record (decoded when read); used by UltraReplayFile.
 func push_record(record: PackedByteArray) -> void:
 	_push(record)
 

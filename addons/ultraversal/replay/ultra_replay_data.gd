@@ -153,7 +153,7 @@ static func vector2(value: Variant, fallback: Vector2 = Vector2.ZERO) -> Vector2
 
 
 ## A [Transform3D] from plain data (12 numbers: basis x, y, z, origin, as
-## [code]UltraReplayFrame.plain_transform()[/code] writes them), or [param fallback].
+## UltraReplayFrame.plain_transform() writes them), or [param fallback].
 static func transform(value: Variant, fallback: Transform3D = Transform3D.IDENTITY) -> Transform3D:
 	if value is Transform3D:
 		var t := value as Transform3D

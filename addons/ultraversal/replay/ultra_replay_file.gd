@@ -20,8 +20,8 @@ extends RefCounted
 ## against what the file holds, so a truncated, corrupt, foreign or future file is refused with a
 ## message and nothing else changes. Loading checks every frame's structure and keeps the frames
 ## encoded; a frame's values are decoded (and checked) when it is read. Text must be UTF-8 and
-## nesting is cut at [code]UltraReplayData.MAX_DEPTH[/code]; what a structurally sound file holds
-## in its debug data may still be of any type, so its readers use [code]UltraReplayData[/code]'s getters.
+## nesting is cut at UltraReplayData.MAX_DEPTH; what a structurally sound file holds
+## in its debug data may still be of any type, so its readers use UltraReplayData's getters.
 
 const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
 const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")

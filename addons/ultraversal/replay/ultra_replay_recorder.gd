@@ -200,7 +200,7 @@ static func live_message(frame: UltraReplayFrame) -> Array:
 
 ## The frame a [method live_message] describes, or [code]null[/code] if it is malformed (its
 ## position not three finite numbers; a message of six values, without the events, is read
-## too). Names of other types are read as text ([code]UltraReplayData[/code]).
+## too). Names of other types are read as text (UltraReplayData).
 static func frame_from_live_message(data: Array) -> UltraReplayFrame:
 	if data.size() < 6 or data.size() > 7:
 		return null

@@ -12,7 +12,7 @@ extends RefCounted
 ## frame.game["events"]       the game's events this frame (e.g. a respawn; optional)
 ## [/codeblock]
 ## A value of another type (from an odd file) is shown as its text, or skipped for a list of
-## names ([code]UltraReplayData[/code]).
+## names (UltraReplayData).
 
 const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
 const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")

@@ -373,7 +373,7 @@ func toggle_ability(entity: Node, target: Variant, _initiator: Object = null) ->
 
 #region Logging
 ## Turns logging of [param entity]'s switches on or off (also: metadata
-## [code]UltraEntity.LOG_META[/code] on the entity).
+## UltraEntity.LOG_META on the entity).
 func set_switch_logging(entity: Node, enabled: bool) -> void:
 	var record := _record_or_error(entity, "set_switch_logging")
 	if record != null:

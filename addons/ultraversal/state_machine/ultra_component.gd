@@ -42,7 +42,7 @@ const StateMachineScript := preload("state_machine.gd")
 const _AUTOLOAD_PATH := ^"/root/StateMachine"
 
 ## The entity this component belongs to: the nearest ancestor in the group
-## [code]UltraEntity.GROUP[/code].
+## UltraEntity.GROUP.
 var entity: Node:
 	get:
 		return _entity

@@ -6,7 +6,7 @@ extends UltraVector3DriverFunction
 ##
 ## Freya Holmér's damping, [code]a' = lerp(a, b, 1 − 2^(−Δt·λ))[/code] with [code]a[/code] the
 ## current value, [code]b[/code] the target and [code]λ[/code] = [member smoothness]: the distance
-## to the target halves λ times a second (see [code]UltraDamping[/code] for the thesis' form).
+## to the target halves λ times a second (see UltraDamping for the thesis' form).
 
 ## λ: how many times a second the distance to the target halves (0 snaps to the target).
 @export_range(0.0, 30.0, 0.001, "or_greater", "suffix:1/s") var smoothness := 20.0:
