@@ -3,6 +3,16 @@ extends Node
 ## A soak run: the course played with seeded random input for a number of physics frames,
 ## watched every frame. The same seed gives the same run.
 ##
+## The input is random stretches of held actions, now and then R (back on the parkour line's
+## start, then along the line for a while) or a visit to a feature: the player goes to the next
+## spawn point of the climbing section (or a step of the test course; each in turn, in a random
+## order, as a player walking there) and plays like a climber for a while — still random, but
+## biased by the situation: on the ground mostly forward with a jump when a wall is close in
+## front (at an edge: walking or jumping off), in the air a new jump press when a wall comes
+## within reach (a wall jump), on a ledge W held (climb), A or D (shimmy), crouch or S + Space
+## (drop) or Space alone (a wall jump off a wall clung to); a new state ends the stretch (the
+## player reacts).
+##
 ## Add it under the root (it adds the course), await [signal finished], read the figures
 ## ([method report]). Every physics frame, at its very end, it checks the player: a NaN in the
 ## body, its velocity or any bone's pose; how long it stays below the kill plane. It counts the
@@ -48,6 +58,42 @@ const EXTRAS := {
 const RESTART_CHANCE := 0.03
 ## How many stretches after R go along the line (forward, with jumps, rolls and runs).
 const AFTER_RESTART := 6
+## The climbing section's node in the course (every spawn point of it is a feature the player
+## seeks out) and the test course's features that are stepped onto (spawn names starting so).
+const CLIMBING_SECTION := ^"ParkourClimbing"
+const STEP_FEATURES: Array[String] = ["Step", "Staircase"]
+## The chance a stretch sends the player to the next feature (done once the player stands or
+## walks, Default or Moving, without crouch; the soak starts with one).
+const CLIMB_CHANCE := 0.07
+## How long the climber plays after going there, seconds.
+const CLIMB_SECONDS := Vector2(4.0, 10.0)
+## How far the climber's arrival is shifted sideways from the spawn point, metres, and turned
+## from its facing, radians.
+const CLIMB_SHIFT := 0.4
+const CLIMB_TURN := 0.3
+## The climber on a ledge (Hanging, Clinging): each choice of held actions and its weight.
+const LEDGE_CHOICES: Array[Array] = [
+	[[&"move_forward"], 5.0],
+	[[&"move_forward", &"jump"], 1.0],
+	[[&"move_left"], 2.0],
+	[[&"move_right"], 2.0],
+	[[&"crouch"], 1.0],
+	[[&"move_back", &"jump"], 1.0],
+	[[&"jump"], 2.0],
+	[[], 1.0],
+]
+## How far in front a wall counts as close for the climber's jump on the ground and in the air
+## (about the wall jump's reach), metres, and the height of that ray above the feet.
+const WALL_NEAR_GROUND := 1.6
+const WALL_NEAR_AIR := 0.7
+const WALL_RAY_HEIGHT := 1.1
+## Where the climber looks for a drop in front (a tower's edge), metres ahead, and how deep it
+## must be, metres below the feet.
+const DROP_AHEAD := 1.0
+const DROP_DEPTH := 1.5
+## The chance per frame that a climber in the air reacts to a wall within reach (a new stretch,
+## which presses jump more often than not).
+const WALL_REACT_CHANCE := 0.25
 ## The chance an extra action held in one stretch is held in the next one too (a crouch held
 ## over a double tap forward rolls).
 const KEEP_CHANCE := 0.6
@@ -104,6 +150,14 @@ var _held: Array[StringName] = []
 var _stretch_left := 0
 var _below := 0
 var _after_restart := 0
+## Physics frames of the climber left (0: the plain random input).
+var _climbing := 0
+var _climb_pending := true
+var _climb_spawns: Array[Marker3D] = []
+## The spawn points' indices not visited yet in this round of them.
+var _climb_bag: Array[int] = []
+var _stretch_state: UltraState
+var _wall_query := PhysicsRayQueryParameters3D.new()
 var _skeleton: Skeleton3D
 var _logger: ErrorCounter
 var _server: UltraComponent.StateMachineScript
@@ -152,6 +206,19 @@ func _ready() -> void:
 	kill_plane = course.get(&"kill_plane") as UltraKillPlane
 	add_child(course)
 	_skeleton = player.player_model.skeleton
+	var climbing := course.get_node_or_null(CLIMBING_SECTION) as UltraLevelSection
+	if climbing != null:
+		for spawn_name in climbing.spawn_names():
+			_climb_spawns.append(climbing.get_node("Spawns/" + spawn_name) as Marker3D)
+	var test_course := course.get(&"course") as UltraLevelSection
+	if test_course != null:
+		for spawn_name in test_course.spawn_names():
+			for prefix in STEP_FEATURES:
+				if spawn_name.begins_with(prefix):
+					_climb_spawns.append(test_course.get_node("Spawns/" + spawn_name) as Marker3D)
+	_climb_pending = not _climb_spawns.is_empty()
+	_wall_query.exclude = [player.get_rid()]
+	_wall_query.collision_mask = player.solid_ground_mask
 	var recorder := player.get_node_or_null(^"ReplayRecorder") as UltraReplayRecorder
 	if recorder != null and recorder_capacity >= 0:
 		recorder.recording = recorder_capacity > 0
@@ -300,9 +367,36 @@ func _check_body() -> void:
 
 
 func _next_input() -> void:
+	var state := _server.get_current_state(player)
+	if _climbing > 0:
+		_climbing -= 1
+		if _reacts(state):
+			_stretch_left = 0
 	_stretch_left -= 1
 	if _stretch_left > 0:
 		return
+	var wanted: Array[StringName] = []
+	var upright := state is ParkourDefault or state is ParkourMoving
+	if _climb_pending and upright and not _held.has(&"crouch"):
+		_climb_pending = false
+		_go_climbing()
+		state = _server.get_current_state(player)
+	if _climbing > 0:
+		wanted = _climber_input(state)
+	else:
+		wanted = _random_input()
+	_stretch_state = state
+	for action in _held:
+		if not wanted.has(action):
+			Input.action_release(action)
+	for action in wanted:
+		if not _held.has(action):
+			Input.action_press(action)
+	_held = wanted
+
+
+## The plain random input of one stretch (and its length in [member _stretch_left]).
+func _random_input() -> Array[StringName]:
 	var lengths := SHORT_STRETCH if _rng.randf() < SHORT_CHANCE else LONG_STRETCH
 	_stretch_left = _rng.randi_range(lengths.x, lengths.y)
 	var wanted: Array[StringName] = []
@@ -319,16 +413,130 @@ func _next_input() -> void:
 		for action: StringName in [&"jump", &"roll", &"run"]:
 			if _rng.randf() < 0.4:
 				wanted.append(action)
-	if _rng.randf() < RESTART_CHANCE:
+	elif _rng.randf() < CLIMB_CHANCE and not _climb_spawns.is_empty():
+		_climb_pending = true
+	if _rng.randf() < RESTART_CHANCE and not _climb_pending:
 		wanted.append(&"restart_run")
 		_after_restart = AFTER_RESTART
-	for action in _held:
-		if not wanted.has(action):
-			Input.action_release(action)
-	for action in wanted:
-		if not _held.has(action):
-			Input.action_press(action)
-	_held = wanted
+	return wanted
+
+
+## The climber's input of one stretch, by the situation (and its length in
+## [member _stretch_left]). Jump is never held over two stretches: each one is a new press.
+func _climber_input(state: UltraState) -> Array[StringName]:
+	var wanted: Array[StringName] = []
+	var jump_free := not _held.has(&"jump")
+	if state is ParkourHanging or state is ParkourClinging:
+		_stretch_left = _rng.randi_range(6, 40)
+		var total := 0.0
+		for choice: Array in LEDGE_CHOICES:
+			total += choice[1] as float
+		var pick := _rng.randf() * total
+		for choice: Array in LEDGE_CHOICES:
+			pick -= choice[1] as float
+			if pick <= 0.0:
+				for action: StringName in choice[0]:
+					if action != &"jump" or jump_free:
+						wanted.append(action)
+				break
+	elif state is ParkourAirState:
+		_stretch_left = _rng.randi_range(2, 8)
+		wanted.append(&"move_forward")
+		if jump_free and _wall_ahead(WALL_NEAR_AIR) and _rng.randf() < 0.7:
+			wanted.append(&"jump")
+		elif _rng.randf() < 0.15:
+			wanted.append(&"move_left" if _rng.randf() < 0.5 else &"move_right")
+	elif state is ParkourLedgeState:
+		# Catching, recovering, climbing: the moves held go on.
+		_stretch_left = _rng.randi_range(3, 12)
+		for action in _held:
+			if action != &"jump":
+				wanted.append(action)
+	elif _drop_ahead():
+		# At an edge (a tower's): walk off it or jump off, towards what is beyond.
+		_stretch_left = _rng.randi_range(10, 40)
+		if _rng.randf() < 0.9:
+			wanted.append(&"move_forward")
+		if jump_free and _rng.randf() < 0.3:
+			wanted.append(&"jump")
+	else:
+		_stretch_left = _rng.randi_range(4, 30)
+		if _rng.randf() < 0.8:
+			wanted.append(&"move_forward")
+		else:
+			for action: StringName in MOVES[_rng.randi_range(0, MOVES.size() - 1)]:
+				wanted.append(action)
+		if _rng.randf() < 0.25:
+			wanted.append(&"run")
+		var jump_chance := 0.5 if _wall_ahead(WALL_NEAR_GROUND) else 0.08
+		if jump_free and _rng.randf() < jump_chance:
+			wanted.append(&"jump")
+			_stretch_left = _rng.randi_range(2, 10)
+		if _rng.randf() < 0.12:
+			# A small turn (a tap: a few degrees to some 30°).
+			wanted.append(&"look_left" if _rng.randf() < 0.5 else &"look_right")
+			_stretch_left = _rng.randi_range(2, 10)
+		if _rng.randf() < 0.04:
+			wanted.append(&"crouch")
+	return wanted
+
+
+## Whether the climber reacts now: the state changed since the stretch started, or it is in
+## the air with a wall within reach and jump up (by chance, [constant WALL_REACT_CHANCE]).
+func _reacts(state: UltraState) -> bool:
+	if state != _stretch_state:
+		return true
+	return (
+		state is ParkourAirState
+		and not _held.has(&"jump")
+		and _wall_ahead(WALL_NEAR_AIR)
+		and _rng.randf() < WALL_REACT_CHANCE
+	)
+
+
+## Puts the player on the climbing section's next spawn point (each one in turn, in a random
+## order: a player trying every feature; shifted and turned a little),
+## still, facing the feature, and starts the climber.
+func _go_climbing() -> void:
+	if _climb_bag.is_empty():
+		# Every spawn point once, in a random order (Fisher–Yates with the soak's generator).
+		for i in _climb_spawns.size():
+			_climb_bag.append(i)
+		for i in range(_climb_bag.size() - 1, 0, -1):
+			var j := _rng.randi_range(0, i)
+			var kept := _climb_bag[i]
+			_climb_bag[i] = _climb_bag[j]
+			_climb_bag[j] = kept
+	var spawn := _climb_spawns[_climb_bag.pop_back()]
+	var yaw := spawn.global_rotation.y + _rng.randf_range(-CLIMB_TURN, CLIMB_TURN)
+	var side := spawn.global_basis.x * _rng.randf_range(-CLIMB_SHIFT, CLIMB_SHIFT)
+	var at := spawn.global_position + side
+	player.global_position = at
+	player.previous_position = at
+	player.velocity = Vector3.ZERO
+	player.previous_velocity = Vector3.ZERO
+	player.look_angle = Vector2(yaw, 0.0)
+	player.body_y_rotation = yaw
+	var seconds := _rng.randf_range(CLIMB_SECONDS.x, CLIMB_SECONDS.y)
+	_climbing = roundi(seconds * Engine.physics_ticks_per_second)
+	run_hash = hash([run_hash, String(spawn.name), frame])
+
+
+## Whether the floor drops away in front of the player: nothing under a point
+## [constant DROP_AHEAD] metres ahead down to [constant DROP_DEPTH] below the feet.
+func _drop_ahead() -> bool:
+	var ahead := player.global_position + player.direction_vector * DROP_AHEAD
+	_wall_query.from = ahead + Vector3.UP * 0.5
+	_wall_query.to = ahead + Vector3.DOWN * DROP_DEPTH
+	return player.get_world_3d().direct_space_state.intersect_ray(_wall_query).is_empty()
+
+
+## Whether a wall is within [param length] metres in front of the player at chest height.
+func _wall_ahead(length: float) -> bool:
+	var from := player.global_position + Vector3.UP * WALL_RAY_HEIGHT
+	_wall_query.from = from
+	_wall_query.to = from + player.direction_vector * length
+	return not player.get_world_3d().direct_space_state.intersect_ray(_wall_query).is_empty()
 
 
 func _release_all() -> void:

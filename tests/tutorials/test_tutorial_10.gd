@@ -3,7 +3,8 @@ extends UltraTest
 ## move happens with scripted input: catches at 1.6, 2.2 and 3.0 m (from the box) and none at
 ## 4.0 m, a hard catch that swings, clinging that turns into hanging over the overhang, a shimmy
 ## stopped by the pillar, a muscle-up onto the top, a climb refused under the ceiling, a drop
-## not re-caught at once, and wall jumps up the shaft to its top.
+## not re-caught at once, and wall jumps up the shaft to its top; a walk off the floor's edge is
+## put back by the kill plane.
 
 const SCENE := "res://tutorials/10_ledges_and_walls/ledges_tutorial.tscn"
 const Tutorial := preload("res://tutorials/10_ledges_and_walls/ledges_tutorial.gd")
@@ -332,4 +333,28 @@ func test_the_shaft_is_wall_jumped_to_its_top() -> void:
 	assert_gt(states.count("WallJumping"), 1, "wall to wall: %s" % [states])
 	assert_has(states, "CatchingLedge", "caught the top: %s" % [states])
 	assert_almost_eq(player.global_position.y, Section.SHAFT_DEPTH, 0.1, "out on the top")
+	assert_no_engine_errors()
+
+
+func test_walking_off_the_floor_edge_puts_the_player_back() -> void:
+	var plane := tutorial.get_node_or_null(^"KillPlane") as UltraKillPlane
+	assert_not_null(plane, "the tutorial has a kill plane")
+	if plane == null:
+		return
+	var spawn_at := player.global_position
+	# The section's floor ends 8 m behind its origin (+Z): walk off it, facing +Z.
+	var at := Vector3(0.0, 0.1, 6.5)
+	player.global_position = at
+	player.previous_position = at
+	player.look_angle = Vector2(PI, 0.0)
+	player.body_y_rotation = PI
+	await step_physics(5)
+	hold(&"move_forward")
+	var fell := await step_until(func() -> bool: return plane.respawn_count > 0, 400)
+	release_all()
+	assert_true(fell, "walked off and fell through the plane (at %s)" % player.global_position)
+	assert_vector3_near(player.global_position, spawn_at, 0.05, "back where it started")
+	assert_eq(_state(), "Default", "back in the standing state")
+	await step_physics(30)
+	assert_gt(player.global_position.y, -0.1, "stays on the floor")
 	assert_no_engine_errors()
