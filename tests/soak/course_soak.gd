@@ -10,8 +10,8 @@ extends Node
 ## biased by the situation: on the ground mostly forward with a jump when a wall is close in
 ## front (at an edge: walking or jumping off), in the air a new jump press when a wall comes
 ## within reach (a wall jump), on a ledge W held (climb), A or D (shimmy), crouch or S + Space
-## (drop) or Space alone (a wall jump off a wall clung to); a new state ends the stretch (the
-## player reacts).
+## (drop) or Space alone (a wall jump off a wall clung to), falling fast onto the floor a roll; a
+## new state ends the stretch (the player reacts).
 ##
 ## Add it under the root (it adds the course), await [signal finished], read the figures
 ## ([method report]). Every physics frame, at its very end, it checks the player: a NaN in the
@@ -91,6 +91,10 @@ const WALL_RAY_HEIGHT := 1.1
 ## must be, metres below the feet.
 const DROP_AHEAD := 1.0
 const DROP_DEPTH := 1.5
+## A climber falling faster than this, m/s, with the floor this close below, metres, presses
+## roll (a roll out of the landing).
+const ROLL_FALL_SPEED := 6.0
+const ROLL_HEIGHT := 1.5
 ## The chance per frame that a climber in the air reacts to a wall within reach (a new stretch,
 ## which presses jump more often than not).
 const WALL_REACT_CHANCE := 0.25
@@ -156,6 +160,10 @@ var _climb_pending := true
 var _climb_spawns: Array[Marker3D] = []
 ## The spawn points' indices not visited yet in this round of them.
 var _climb_bag: Array[int] = []
+## How many of the spawn points are the climbing section's, and whether the first round of them
+## is still to come (the climbing section's features only).
+var _climbing_features := 0
+var _first_round := true
 var _stretch_state: UltraState
 var _wall_query := PhysicsRayQueryParameters3D.new()
 var _skeleton: Skeleton3D
@@ -210,6 +218,7 @@ func _ready() -> void:
 	if climbing != null:
 		for spawn_name in climbing.spawn_names():
 			_climb_spawns.append(climbing.get_node("Spawns/" + spawn_name) as Marker3D)
+	_climbing_features = _climb_spawns.size()
 	var test_course := course.get(&"course") as UltraLevelSection
 	if test_course != null:
 		for spawn_name in test_course.spawn_names():
@@ -444,6 +453,10 @@ func _climber_input(state: UltraState) -> Array[StringName]:
 		wanted.append(&"move_forward")
 		if jump_free and _wall_ahead(WALL_NEAR_AIR) and _rng.randf() < 0.7:
 			wanted.append(&"jump")
+		elif player.velocity.y < -ROLL_FALL_SPEED and _floor_below(ROLL_HEIGHT):
+			# Falling fast onto the floor: a roll out of the landing, more often than not.
+			if not _held.has(&"roll") and _rng.randf() < 0.6:
+				wanted.append(&"roll")
 		elif _rng.randf() < 0.15:
 			wanted.append(&"move_left" if _rng.randf() < 0.5 else &"move_right")
 	elif state is ParkourLedgeState:
@@ -500,7 +513,10 @@ func _reacts(state: UltraState) -> bool:
 func _go_climbing() -> void:
 	if _climb_bag.is_empty():
 		# Every spawn point once, in a random order (Fisher–Yates with the soak's generator).
-		for i in _climb_spawns.size():
+		# The first round: the climbing section's features only (the first in the list).
+		var count := _climbing_features if _first_round else _climb_spawns.size()
+		_first_round = false
+		for i in count:
 			_climb_bag.append(i)
 		for i in range(_climb_bag.size() - 1, 0, -1):
 			var j := _rng.randi_range(0, i)
@@ -529,6 +545,13 @@ func _drop_ahead() -> bool:
 	_wall_query.from = ahead + Vector3.UP * 0.5
 	_wall_query.to = ahead + Vector3.DOWN * DROP_DEPTH
 	return player.get_world_3d().direct_space_state.intersect_ray(_wall_query).is_empty()
+
+
+## Whether there is a floor within [param depth] metres below the player's feet.
+func _floor_below(depth: float) -> bool:
+	_wall_query.from = player.global_position + Vector3.UP * 0.1
+	_wall_query.to = player.global_position + Vector3.DOWN * depth
+	return not player.get_world_3d().direct_space_state.intersect_ray(_wall_query).is_empty()
 
 
 ## Whether a wall is within [param length] metres in front of the player at chest height.

@@ -2,7 +2,8 @@ extends UltraTest
 ## The short soak of `make test`: 36 s of seeded random play on the course ([CourseSoak]; `make
 ## soak` plays ten minutes). No engine or script error, no NaN in the body or a bone, never below
 ## the kill plane for more than a moment, the node count constant, the static memory flat once
-## the replay's 30-s ring buffer is full; and the same seed plays the same run.
+## the replay's 30-s ring buffer is full; the climbing section visited (a ledge caught); and the
+## same seed plays the same run.
 
 ## Game seconds of the short soak (the ring buffer is full after 30).
 const SECONDS := 36
@@ -30,6 +31,7 @@ func test_thirty_six_seconds_of_random_play_stay_clean_and_flat() -> void:
 	var change := absf((last["static_mb"] as float) - (full["static_mb"] as float))
 	assert_lt(change, MEMORY_SLACK_MB, "static memory change after the buffer is full, MB")
 	assert_gt(soak.visited.size(), 5, "random play gets around: %s" % [soak.visited])
+	assert_true(soak.visited.has("CatchingLedge"), "a ledge caught: %s" % [soak.visited])
 	assert_no_engine_errors()
 
 
