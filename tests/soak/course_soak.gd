@@ -214,12 +214,12 @@ func _ready() -> void:
 	kill_plane = course.get(&"kill_plane") as UltraKillPlane
 	add_child(course)
 	_skeleton = player.player_model.skeleton
-	var climbing := course.get_node_or_null(CLIMBING_SECTION) as UltraLevelSection
+	var climbing := course.get_node_or_null(CLIMBING_SECTION) as CourseSection
 	if climbing != null:
 		for spawn_name in climbing.spawn_names():
 			_climb_spawns.append(climbing.get_node("Spawns/" + spawn_name) as Marker3D)
 	_climbing_features = _climb_spawns.size()
-	var test_course := course.get(&"course") as UltraLevelSection
+	var test_course := course.get(&"course") as CourseSection
 	if test_course != null:
 		for spawn_name in test_course.spawn_names():
 			for prefix in STEP_FEATURES:
