@@ -7,6 +7,10 @@ extends ParkourAirState
 ## The floor rays run from [member floor_ray_cast_start_y_offset] above the body to
 ## [code]vy / physics_ticks_per_second − 0.025[/code] (below it). The landing velocity is kept in
 ## [member landing_velocity] for LandingContact.
+## [br][br]Most of a fall is far from anything: first one box around the nine rays
+## ([method UltraFloorMatrix.bounds], recorded as [code]falling/floor_reach[/code]) asks whether
+## anything is within their reach; only then are the rays cast. Where the box overlaps nothing
+## the rays would have found nothing, so the landing is the same, at a ninth of the casts.
 
 @export_group("Fall")
 ## The fastest fall, m/s (negative: down): [code]vy = max(vy + g·Δt, max_y_velocity)[/code].
@@ -25,6 +29,16 @@ var landing_velocity := Vector3.ZERO
 var landing_floor: UltraFloorMatrix
 
 
+## Whether anything solid is within the floor rays' reach from [param from_y] to [param to_y]
+## (relative to the body): one recorded box cast around them.
+func floor_in_reach(from_y: float, to_y: float) -> bool:
+	var bounds := UltraFloorMatrix.bounds(stance_width, from_y, to_y)
+	var box := BoxShape3D.new()
+	box.size = bounds.size
+	var at := Transform3D(Basis.IDENTITY, player.global_position + bounds.get_center())
+	return player.try_shape_cast(at, box, true, "falling/floor_reach").hit
+
+
 func _enter() -> void:
 	super()
 	landing_floor = null
@@ -36,6 +50,8 @@ func _component_physics_process(delta: float) -> void:
 	body.velocity_v = maxf(body.velocity_v + gravity * delta, max_y_velocity)
 	var ticks := float(Engine.physics_ticks_per_second)
 	var end_y := body.velocity_v / ticks - 0.025
+	if not floor_in_reach(floor_ray_cast_start_y_offset, end_y):
+		return
 	var matrix := body.floor_matrix(
 		stance_width, floor_ray_cast_start_y_offset, end_y, max_floor_angle
 	)

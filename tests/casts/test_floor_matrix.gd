@@ -163,3 +163,15 @@ func test_the_cells_kept_are_the_ones_is_floor_accepts() -> void:
 		var matrix := UltraFloorMatrix.choose(casts, angle)
 		for i in 9:
 			assert_eq(matrix.valid[i], UltraFloorMatrix.is_floor(casts[i], angle), "cell %d" % i)
+
+
+func test_bounds_hold_every_ray_whatever_the_yaw() -> void:
+	var box := UltraFloorMatrix.bounds(0.3, 0.3, -0.4)
+	assert_true(box.size.is_equal_approx(Vector3(0.32, 0.72, 0.32)), "margin 1 cm: %s" % box.size)
+	for yaw: float in [0.0, 0.4, PI * 0.25, 2.0, -2.9]:
+		var frame := Transform3D(Basis(Vector3.UP, yaw), Vector3(1, 2, 3))
+		for segment: PackedVector3Array in UltraFloorMatrix.ray_segments(frame, 0.3, 0.3, -0.4):
+			for point: Vector3 in segment:
+				assert_true(box.has_point(point - frame.origin), "yaw %.2f: %s" % [yaw, point])
+	var flipped := UltraFloorMatrix.bounds(0.3, -0.4, 0.3)
+	assert_eq(flipped, box, "either order of the ends")

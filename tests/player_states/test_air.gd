@@ -72,3 +72,39 @@ func test_a_3_m_drop_waits_then_moves_on_without_a_harsh_landing() -> void:
 	assert_true(moving, "lands")
 	assert_true(went_through(["Falling", "LandingContact", "Moving"]), "%s" % [states])
 	assert_false(states.has("LandingHarshly"), "below the critical speed")
+
+
+func test_a_fall_casts_the_floor_rays_only_near_something() -> void:
+	_tower(6.0)
+	await _walk_off(6.0)
+	release_all()
+	var ids_by_frame: Array[PackedStringArray] = []
+	var heights: Array[float] = []
+	var collect := func(records: Array[UltraCastRecord]) -> void:
+		var ids := PackedStringArray()
+		for record in records:
+			if record.id == "falling/floor_reach" or record.id.begins_with("floor_matrix/"):
+				ids.append(record.id)
+		ids_by_frame.append(ids)
+		heights.append(player.global_position.y)
+	player.frame_casts_finished.connect(collect)
+	var landed := await until_state("LandingContact", 120)
+	player.frame_casts_finished.disconnect(collect)
+	assert_true(landed, "lands: %s" % [states])
+	var far_frames := 0
+	var near_frames := 0
+	for i in ids_by_frame.size():
+		var ids := ids_by_frame[i]
+		if ids.is_empty():
+			continue  # a frame of another state
+		assert_eq(ids[0], "falling/floor_reach", "the box comes first")
+		# Away from the tower's edge (just left at 6 m) and above the floor: nothing is near.
+		if heights[i] > 1.5 and heights[i] < 5.0:
+			far_frames += 1
+			assert_eq(ids.size(), 1, "%.2f m up: no floor ray" % heights[i])
+		elif ids.size() == 10:
+			near_frames += 1
+	assert_gt(far_frames, 20, "most of the fall is far from the floor")
+	assert_gt(near_frames, 0, "near the floor the nine rays are cast")
+	assert_almost_eq(player.global_position.y, 0.0, 0.05, "and the landing is found")
+	assert_no_engine_errors()

@@ -153,6 +153,16 @@ static func ray_segments(
 	return segments
 
 
+## The box (in the body's frame, the body's origin at zero) that holds every ray of
+## [method ray_segments] whatever the body's yaw, [param margin] metres larger on each side:
+## where nothing overlaps it, none of the rays can hit.
+static func bounds(stance_width: float, from_y: float, to_y: float, margin: float = 0.01) -> AABB:
+	var half := absf(stance_width) * 0.5 + margin
+	var low := minf(from_y, to_y) - margin
+	var high := maxf(from_y, to_y) + margin
+	return AABB(Vector3(-half, low, -half), Vector3(half * 2.0, high - low, half * 2.0))
+
+
 ## Casts the 9 rays with [param player] (recorded as [code]"<id_prefix>/<cell>"[/code]) and
 ## chooses. The rays run from [param from_y] to [param to_y] metres relative to the body.
 static func cast(
