@@ -8,7 +8,7 @@ extends ParkourAirState
 ## [code]vy / physics_ticks_per_second − 0.025[/code] (below it). The landing velocity is kept in
 ## [member landing_velocity] for LandingContact.
 ## [br][br]Most of a fall is far from anything: first one box around the nine rays
-## ([method UltraFloorMatrix.bounds], recorded as [code]falling/floor_reach[/code]) asks whether
+## (UltraFloorMatrix.bounds(), recorded as [code]falling/floor_reach[/code]) asks whether
 ## anything is within their reach; only then are the rays cast. Where the box overlaps nothing
 ## the rays would have found nothing, so the landing is the same, at a ninth of the casts.
 
