@@ -30,13 +30,16 @@ var landing_floor: UltraFloorMatrix
 
 
 ## Whether anything solid is within the floor rays' reach from [param from_y] to [param to_y]
-## (relative to the body): one recorded box cast around them.
+## (relative to the body): one recorded box cast around them. Either answer is the box doing
+## its job, so the record is never marked failed (the rays it lets through tell the landing).
 func floor_in_reach(from_y: float, to_y: float) -> bool:
 	var bounds := UltraFloorMatrix.bounds(stance_width, from_y, to_y)
 	var box := BoxShape3D.new()
 	box.size = bounds.size
 	var at := Transform3D(Basis.IDENTITY, player.global_position + bounds.get_center())
-	return player.try_shape_cast(at, box, true, "falling/floor_reach").hit
+	var record := player.try_shape_cast(at, box, true, "falling/floor_reach")
+	record.hit_intended = record.hit
+	return record.hit
 
 
 func _enter() -> void:

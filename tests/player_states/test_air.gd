@@ -80,11 +80,16 @@ func test_a_fall_casts_the_floor_rays_only_near_something() -> void:
 	release_all()
 	var ids_by_frame: Array[PackedStringArray] = []
 	var heights: Array[float] = []
+	var successes: Array[bool] = []
 	var collect := func(records: Array[UltraCastRecord]) -> void:
 		var ids := PackedStringArray()
+		var box_ok := true
 		for record in records:
 			if record.id == "falling/floor_reach" or record.id.begins_with("floor_matrix/"):
 				ids.append(record.id)
+			if record.id == "falling/floor_reach":
+				box_ok = box_ok and record.success
+		successes.append(box_ok)
 		ids_by_frame.append(ids)
 		heights.append(player.global_position.y)
 	player.frame_casts_finished.connect(collect)
@@ -98,6 +103,7 @@ func test_a_fall_casts_the_floor_rays_only_near_something() -> void:
 		if ids.is_empty():
 			continue  # a frame of another state
 		assert_eq(ids[0], "falling/floor_reach", "the box comes first")
+		assert_true(successes[i], "the box is never a failed cast")
 		# Away from the tower's edge (just left at 6 m) and above the floor: nothing is near.
 		if heights[i] > 1.5 and heights[i] < 5.0:
 			far_frames += 1
