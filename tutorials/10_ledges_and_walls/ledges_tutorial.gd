@@ -87,9 +87,9 @@ const STATIONS: Array[Dictionary] = [
 		"casts": "shimmy/top, shimmy/hand_room, shimmy/body ahead of the leading hand",
 		"rule":
 		(
-			"Sideways input moves the hands along the edge; rays ahead of the leading hand look"
-			+ " for the edge and for anything in the way: the ledge's end or the pillar stops the"
-			+ " move."
+			"Sideways input moves the hands along the edge, hand over hand; rays ahead of the"
+			+ " leading hand look for the edge and for anything in the way: the ledge's end or"
+			+ " the pillar stops the move."
 		),
 	},
 	{
