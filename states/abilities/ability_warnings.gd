@@ -1,11 +1,11 @@
 @tool
-class_name ParkourAbilityWarnings
 extends RefCounted
-## The configuration warnings every parkour ability shares: its entity is an [UltraPlayer], it
+## The configuration warnings every parkour ability shares (preloaded by each as
+## [code]AbilityWarnings[/code]): its entity is an [UltraPlayer], it
 ## has the ReceiveInput ability the ability reads, and the states it switches to.
 ## [codeblock]
 ## func _get_configuration_warnings() -> PackedStringArray:
-##     return super() + ParkourAbilityWarnings.of(self, true, [ParkourJumping])
+##     return super() + AbilityWarnings.of(self, true, [ParkourJumping])
 ## [/codeblock]
 
 const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entity.gd")

@@ -21,6 +21,8 @@ extends UltraAbility
 ## [br]A ledge let go of by a drop or a wall jump is not caught again within
 ## [member ParkourLedgeData.no_catch_window].
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 @export_group("Ledge")
 ## Where the found ledge goes (the ledge states read the same resource).
 @export var ledge_data: ParkourLedgeData:
@@ -232,7 +234,7 @@ func _going_for(player: UltraPlayer, normal: Vector3) -> bool:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super() + ParkourAbilityWarnings.of(self, false, [ParkourCatchingLedge])
+	var warnings := super() + AbilityWarnings.of(self, false, [ParkourCatchingLedge])
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the resource the ledge states read the ledge from.")
 	if hands_room_shape == null:

@@ -13,6 +13,8 @@ extends UltraAbility
 ## or crouched ([member ParkourLedgeData.climb_crouched]). Neither fits (a low ceiling): the
 ## climb is refused — both casts are recorded as failed — and the player keeps hanging.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 @export_group("Ledge")
 ## The resource the ledge states read (the same one).
 @export var ledge_data: ParkourLedgeData:
@@ -116,9 +118,7 @@ static func bottom_to_center(shape: Shape3D) -> float:
 func _get_configuration_warnings() -> PackedStringArray:
 	var warnings := (
 		super()
-		+ ParkourAbilityWarnings.of(
-			self, true, [ParkourClimbingUpMuscleUp, ParkourClimbingUpTopOut]
-		)
+		+ AbilityWarnings.of(self, true, [ParkourClimbingUpMuscleUp, ParkourClimbingUpTopOut])
 	)
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the resource the ledge states read.")

@@ -7,6 +7,8 @@ extends UltraAbility
 ##
 ## Put it after Crouch and Move among the abilities: it overrides their queued switches.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 ## Input below this length counts as none.
 @export_range(0.0, 1.0, 0.01) var dead_zone := 0.1
 
@@ -30,4 +32,4 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, true, [ParkourCrawling])
+	return super() + AbilityWarnings.of(self, true, [ParkourCrawling])

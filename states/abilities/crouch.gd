@@ -5,6 +5,8 @@ extends UltraAbility
 ## Crouches: crouch held while standing (Default) → Crouching; while crouched it keeps the
 ## Crouching helper from standing up ([method UltraCrouchingHelper.hold_crouch]).
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 
 ## Acts while standing and in every state that crouches (it holds the crouch there).
 func _acts_in(state: UltraState) -> bool:
@@ -25,4 +27,4 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, true, [ParkourCrouching])
+	return super() + AbilityWarnings.of(self, true, [ParkourCrouching])

@@ -11,6 +11,8 @@ extends UltraAbility
 ## [member max_step_height] above the feet with head room above it is a step (measured also
 ## from the top's plane, so a slope ahead is not one).
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 @export_group("Detection")
 ## Where the found targets go (the Stepping state reads the same resource).
 @export var stepping_data: ParkourSteppingData:
@@ -71,7 +73,7 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super() + ParkourAbilityWarnings.of(self, false, [ParkourStepping])
+	var warnings := super() + AbilityWarnings.of(self, false, [ParkourStepping])
 	if stepping_data == null:
 		warnings.append("Set Stepping Data: the resource the Stepping state reads the target from.")
 	if room_check_shape == null:

@@ -7,6 +7,8 @@ extends UltraAbility
 ## — → Falling. The ledge's no-catch window starts ([method ParkourLedgeData.release]), so
 ## the same ledge is not caught again at once.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 @export_group("Ledge")
 ## The resource the ledge states read (the same one).
 @export var ledge_data: ParkourLedgeData:
@@ -42,7 +44,7 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super() + ParkourAbilityWarnings.of(self, true, [ParkourFalling])
+	var warnings := super() + AbilityWarnings.of(self, true, [ParkourFalling])
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the ledge to let go of (its no-catch window).")
 	return warnings

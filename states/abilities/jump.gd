@@ -4,6 +4,8 @@ class_name ParkourJump
 extends UltraAbility
 ## Jumps: a jump press while on the ground (Default, Moving, Stepping, Grinding) → Jumping.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 
 ## Acts on the ground: standing, moving, stepping, grinding.
 func _acts_in(state: UltraState) -> bool:
@@ -22,4 +24,4 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, true, [ParkourJumping])
+	return super() + AbilityWarnings.of(self, true, [ParkourJumping])

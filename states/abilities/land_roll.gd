@@ -12,6 +12,8 @@ extends UltraAbility
 ## [code]roll[/code] action ([constant UltraInputActions.ROLL]); it is ignored while the
 ## ReceiveInput ability is disabled.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 @export_group("Input")
 ## How long after the roll press a hard landing still turns into a roll, seconds.
 @export_range(0.0, 2.0, 0.01, "or_greater", "suffix:s") var max_duration_after_input := 0.3
@@ -57,4 +59,4 @@ func _disabled() -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, true, [ParkourRolling])
+	return super() + AbilityWarnings.of(self, true, [ParkourRolling])

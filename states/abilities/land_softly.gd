@@ -5,6 +5,8 @@ extends UltraAbility
 ## Lands softly [3.2.9]: crouch held at touch-down (LandingContact) of a landing that is not
 ## excessive → LandingSoftly.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 
 ## Acts in the landing contact.
 func _acts_in(state: UltraState) -> bool:
@@ -24,4 +26,4 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, true, [ParkourLandingSoftly])
+	return super() + AbilityWarnings.of(self, true, [ParkourLandingSoftly])

@@ -5,6 +5,8 @@ extends UltraAbility
 ## Turns the player's look ([member UltraPlayer.look_angle]) with the mouse (click to capture,
 ## Esc to release) and the right stick.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 @export_group("Sensitivity")
 ## Radians of look per pixel of mouse motion.
 @export_range(0.0002, 0.02, 0.0001) var mouse_sensitivity := 0.003
@@ -64,4 +66,4 @@ func _component_physics_process(delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, false)
+	return super() + AbilityWarnings.of(self, false)

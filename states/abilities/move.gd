@@ -5,6 +5,8 @@ extends UltraAbility
 ## Starts moving: movement input while standing (Default) → Moving. Disabled, the player stays
 ## where it stands.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 ## Input below this length counts as none.
 @export_range(0.0, 1.0, 0.01) var dead_zone := 0.1
 
@@ -21,4 +23,4 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, false, [ParkourMoving])
+	return super() + AbilityWarnings.of(self, false, [ParkourMoving])

@@ -8,6 +8,8 @@ extends UltraAbility
 ## Put it first among the abilities, so everything after it sees this frame's input. Disabled,
 ## the player ignores the keyboard and the gamepad (movement zero, no buttons).
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 ## Jump was pressed this frame.
 var jump_pressed := false
 ## Crouch is held.
@@ -46,7 +48,7 @@ func _disabled() -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super() + ParkourAbilityWarnings.of(self, false)
+	var warnings := super() + AbilityWarnings.of(self, false)
 	var entity_node := UltraEntity.find_above(self)
 	if entity_node == null:
 		return warnings

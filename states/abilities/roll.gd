@@ -8,6 +8,8 @@ extends UltraAbility
 ## A press is the forward input ([code]movement.y[/code]) rising past [member press_threshold];
 ## presses outside a crouched state do not count.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 @export_group("Double tap")
 ## The longest time between the two forward presses, seconds.
 @export_range(0.0, 1.0, 0.01, "or_greater", "suffix:s") var max_double_tap_delay := 0.3
@@ -55,4 +57,4 @@ func _disabled() -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, false, [ParkourRolling])
+	return super() + AbilityWarnings.of(self, false, [ParkourRolling])

@@ -5,6 +5,8 @@ extends UltraAbility
 ## Lets the player run while run is held: sets [member ParkourMoving.allow_running].
 ## Disabled, the player only walks.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 var _moving: ParkourMoving
 
 
@@ -33,4 +35,4 @@ func _find_moving() -> ParkourMoving:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, true, [ParkourMoving])
+	return super() + AbilityWarnings.of(self, true, [ParkourMoving])

@@ -13,6 +13,8 @@ extends UltraAbility
 ## at the chest: anything there, such as a pillar, is in the way). A refused step is a failed
 ## cast; the hands stay. The top ray's hit keeps the hands on the real edge (its height).
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 @export_group("Ledge")
 ## The resource the ledge states read (the same one).
 @export var ledge_data: ParkourLedgeData:
@@ -82,7 +84,7 @@ func check_way(player: UltraPlayer, side: float, step: float) -> float:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super() + ParkourAbilityWarnings.of(self, false)
+	var warnings := super() + AbilityWarnings.of(self, false)
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the ledge whose hands the shimmy moves.")
 	return warnings

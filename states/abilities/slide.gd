@@ -7,6 +7,8 @@ extends UltraAbility
 ## Reads the [code]slide[/code] action itself (ReceiveInput has no slide field), and only while
 ## the ReceiveInput ability is enabled, so disabling input stops it too.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 ## The least horizontal speed to start a slide, m/s (a run, not a walk).
 @export_range(0.0, 20.0, 0.05, "or_greater", "suffix:m/s") var min_speed := 3.0
 
@@ -30,4 +32,4 @@ func _component_physics_process(_delta: float) -> void:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	return super() + ParkourAbilityWarnings.of(self, true, [ParkourSliding])
+	return super() + AbilityWarnings.of(self, true, [ParkourSliding])

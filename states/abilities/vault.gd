@@ -13,6 +13,8 @@ extends UltraAbility
 ## (too tall) or the surface is steeper than [member max_surface_steepness]; such a ray is
 ## recorded as failed, so the debug drawing and the replay show why there was no vault.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 ## How many straight pieces sweep the vault's rise (an eased curve).
 const RISE_PIECES := 3
 
@@ -126,7 +128,7 @@ func find_hand(player: UltraPlayer, rays: UltraRayArrayConfig) -> UltraCastRecor
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super() + ParkourAbilityWarnings.of(self, false, [ParkourVaulting])
+	var warnings := super() + AbilityWarnings.of(self, false, [ParkourVaulting])
 	if vault_data == null:
 		warnings.append("Set Vault Data: the resource the Vaulting state reads the hands from.")
 	if left_hand_rays == null or right_hand_rays == null:

@@ -15,6 +15,8 @@ extends UltraAbility
 ## [member max_wall_angle] is refused and its ray marked failed. The wall's normal and collider
 ## go into [member ledge_data] for the WallJumping state.
 
+const AbilityWarnings := preload("ability_warnings.gd")
+
 @export_group("Ledge")
 ## Where the wall goes (the WallJumping state reads the same resource).
 @export var ledge_data: ParkourLedgeData:
@@ -81,7 +83,7 @@ func find_wall(player: UltraPlayer) -> UltraCastRecord:
 
 
 func _get_configuration_warnings() -> PackedStringArray:
-	var warnings := super() + ParkourAbilityWarnings.of(self, true, [ParkourWallJumping])
+	var warnings := super() + AbilityWarnings.of(self, true, [ParkourWallJumping])
 	if ledge_data == null:
 		warnings.append("Set Ledge Data: the resource the WallJumping state reads the wall from.")
 	return warnings
