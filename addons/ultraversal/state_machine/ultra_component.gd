@@ -126,6 +126,10 @@ func get_state(script: Script) -> UltraState:
 ## The entity's ability whose script is (or extends) [param script], or [code]null[/code].
 func get_ability(script: Script) -> UltraAbility:
 	if _record != null:
+		# Most look-ups are remembered: read the record's cache first (this runs many times a frame).
+		var known := _record.abilities_by_script.get(script) as UltraAbility
+		if known != null:
+			return known
 		return _record.find_ability(script)
 	return null if _server == null else _server.get_ability(_entity, script)
 
