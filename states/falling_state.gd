@@ -36,6 +36,7 @@ var landing_floor: UltraFloorMatrix
 ## its job, so the record is never marked failed (the rays it lets through tell the landing).
 func floor_in_reach(from_y: float, to_y: float) -> bool:
 	var bounds := UltraFloorMatrix.bounds(stance_width, from_y, to_y)
+	# A new box each frame: the record keeps its shape, and the replay describes it later.
 	var box := BoxShape3D.new()
 	box.size = bounds.size
 	var at := Transform3D(Basis.IDENTITY, player.global_position + bounds.get_center())

@@ -278,9 +278,7 @@ func _get_configuration_warnings() -> PackedStringArray:
 	if (
 		run_configuration == null
 		and entity_node != null
-		and entity_node.find_children("*", "Node", true, false).any(
-			func(node: Node) -> bool: return node is ParkourRun
-		)
+		and UltraEntity.has_below(entity_node, ParkourRun)
 	):
 		warnings.append("The player has a Run ability: set Run Configuration (else running walks).")
 	return warnings

@@ -26,11 +26,10 @@ static func of(
 			"Parkour abilities move an UltraPlayer: the entity is a %s." % entity.get_class()
 		)
 		return warnings
-	var nodes := entity.find_children("*", "Node", true, false)
-	if reads_input and not nodes.any(func(node: Node) -> bool: return node is ParkourReceiveInput):
+	if reads_input and not UltraEntity.has_below(entity, ParkourReceiveInput):
 		warnings.append("Add a ParkourReceiveInput ability to the player: this ability reads it.")
 	for target in targets:
-		if not nodes.any(func(node: Node) -> bool: return is_instance_of(node, target)):
+		if not UltraEntity.has_below(entity, target):
 			warnings.append(
 				(
 					"Add a %s state to the player: this ability switches to it."

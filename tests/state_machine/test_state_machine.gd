@@ -513,3 +513,16 @@ func test_logging_from_entity_metadata_lists_each_components_helpers() -> void:
 	var lines := "\n".join(printed_lines())
 	assert_string_contains(lines, "B loaded helpers [H1]")
 	assert_string_contains(lines, "-> A (by -)")
+
+
+func test_has_below_finds_a_script_at_any_depth() -> void:
+	var root := Node.new()
+	var group := Node.new()
+	root.add_child(group)
+	var deep := OtherState.new()
+	group.add_child(deep)
+	assert_true(UltraEntity.has_below(root, OtherState), "under a grouping node")
+	assert_true(UltraEntity.has_below(root, RecordingState), "a subclass counts (OtherState)")
+	assert_false(UltraEntity.has_below(root, RecordingAbility), "no ability below")
+	assert_false(UltraEntity.has_below(deep, OtherState), "the node itself is not below itself")
+	root.free()

@@ -152,9 +152,7 @@ func _get_configuration_warnings() -> PackedStringArray:
 		)
 	if camera == null and not find_children("*", "Camera3D", true, false).is_empty():
 		warnings.append("A Camera3D is under this player but Camera (Parts) is not set to it.")
-	if not find_children("*", "Node", true, false).any(
-		func(node: Node) -> bool: return node is UltraState
-	):
+	if not UltraEntity.has_below(self, UltraState):
 		warnings.append(
 			"No UltraState under this player: add its states (e.g. under a plain States node)."
 		)

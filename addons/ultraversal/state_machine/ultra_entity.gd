@@ -23,6 +23,15 @@ static func is_entity(node: Node) -> bool:
 	return node != null and node.is_in_group(GROUP)
 
 
+## Whether a node below [param entity], at any depth, is or extends [param script]. It walks the
+## whole subtree: for configuration warnings, not for every frame.
+static func has_below(entity: Node, script: Script) -> bool:
+	for node in entity.find_children("*", "Node", true, false):
+		if is_instance_of(node, script):
+			return true
+	return false
+
+
 ## The nearest ancestor of [param node] that is an entity, or [code]null[/code].
 static func find_above(node: Node) -> Node:
 	var parent := node.get_parent()
