@@ -41,6 +41,16 @@ extends UltraPlayer
 @export_range(0.0, 3.0, 0.05, "suffix:m") var orbit_height := 1.5
 ## Whether the cameras become current when the player is ready.
 @export var take_camera := true
+@export_group("View")
+## The first-person field of view at rest, in degrees; the camera's feel widens it with speed.
+## The options menu sets it.
+@export_range(50.0, 120.0, 1.0, "suffix:°") var view_fov := 80.0
+## How much of the camera's motion (speed FOV, landing dip, roll) is shown: 1 all, 0 none — for
+## comfort. The options menu sets it.
+@export_range(0.0, 1.0, 0.05) var camera_motion := 1.0
+## How much of the head bone's bob the first-person camera follows: 1 all, 0 a steady view.
+## The options menu sets it.
+@export_range(0.0, 1.0, 0.05) var head_bob := 1.0
 @export_group("HUD")
 ## The label showing the state and the speed (optional).
 @export var hud_label: Label
