@@ -51,6 +51,10 @@ extends UltraPlayer
 ## How much of the head bone's bob the first-person camera follows: 1 all, 0 a steady view.
 ## The options menu sets it.
 @export_range(0.0, 1.0, 0.05) var head_bob := 1.0
+@export_group("Options")
+## The options menu (optional; Esc opens it): at start it reads the settings file over this
+## player's own values, and every setting it changes is applied here ([method apply_settings]).
+@export var options_menu: UltraOptionsMenu
 @export_group("HUD")
 ## The label showing the state and the speed (optional).
 @export var hud_label: Label
@@ -68,6 +72,9 @@ func _ready() -> void:
 		set_process(false)
 		return
 	UltraInputActions.ensure_registered()
+	if options_menu != null:
+		options_menu.settings_applied.connect(apply_settings)
+		options_menu.start(settings_from_scene())
 	if player_model != null:
 		player_model.slots_updated.connect(_publish_slots)
 		if player_model.head != null:
@@ -84,6 +91,45 @@ func _process(delta: float) -> void:
 	if hud_label != null and _hud_wait <= 0.0 and hud_label.is_visible_in_tree():
 		_hud_wait = 1.0 / hud_rate
 		hud_label.text = hud_text()
+
+
+## This player's own values of everything the options menu sets (its look, input and View
+## exports): the defaults a reset of the menu returns to.
+func settings_from_scene() -> UltraSettings:
+	var settings := UltraSettings.new()
+	var look := _find_ability(ParkourLook) as ParkourLook
+	if look != null:
+		settings.mouse_sensitivity = look.mouse_sensitivity
+		settings.invert_y = look.invert_y
+		settings.stick_speed = look.stick_speed
+		settings.stick_deadzone = look.stick_deadzone
+	var input := _find_ability(ParkourReceiveInput) as ParkourReceiveInput
+	if input != null:
+		settings.toggle_crouch = input.toggle_crouch
+		settings.toggle_run = input.toggle_run
+	settings.field_of_view = view_fov
+	settings.camera_motion = camera_motion
+	settings.head_bob = head_bob
+	return settings
+
+
+## Applies [param settings]: the look's sensitivity, stick speed, dead zone and inverted Y
+## ([ParkourLook]), hold or toggle for crouch and run ([ParkourReceiveInput]), and the View
+## exports [member view_fov], [member camera_motion] and [member head_bob].
+func apply_settings(settings: UltraSettings) -> void:
+	var look := _find_ability(ParkourLook) as ParkourLook
+	if look != null:
+		look.mouse_sensitivity = settings.mouse_sensitivity
+		look.invert_y = settings.invert_y
+		look.stick_speed = settings.stick_speed
+		look.stick_deadzone = settings.stick_deadzone
+	var input := _find_ability(ParkourReceiveInput) as ParkourReceiveInput
+	if input != null:
+		input.toggle_crouch = settings.toggle_crouch
+		input.toggle_run = settings.toggle_run
+	view_fov = settings.field_of_view
+	camera_motion = settings.camera_motion
+	head_bob = settings.head_bob
 
 
 ## The HUD's text: the state, the speed and the view.
@@ -114,6 +160,14 @@ func _get_configuration_warnings() -> PackedStringArray:
 	if third_person_camera == null and third_person:
 		warnings.append("Third Person is on but Third Person Camera (Cameras) is not set.")
 	return warnings
+
+
+## The first node below this player that is an instance of [param script] (an ability), or null.
+func _find_ability(script: Script) -> Node:
+	for node in find_children("*", "", true, false):
+		if is_instance_of(node, script):
+			return node
+	return null
 
 
 func _publish_slots() -> void:

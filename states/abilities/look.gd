@@ -4,6 +4,9 @@ class_name ParkourLook
 extends UltraAbility
 ## Turns the player's look ([member UltraPlayer.look_angle]) with the mouse (click to capture,
 ## Esc to release) and the right stick.
+##
+## The options menu ([UltraOptionsMenu], through [method ParkourPlayer.apply_settings]) sets its
+## sensitivity, stick speed, dead zone and inverted Y.
 
 const AbilityWarnings := preload("ability_warnings.gd")
 
@@ -12,7 +15,9 @@ const AbilityWarnings := preload("ability_warnings.gd")
 @export_range(0.0002, 0.02, 0.0001) var mouse_sensitivity := 0.003
 ## Radians per second at full right-stick deflection.
 @export_range(0.5, 10.0, 0.1, "suffix:rad/s") var stick_speed := 3.0
-## Whether moving the mouse up looks down.
+## How far the right stick must move before the look turns (0..1).
+@export_range(0.0, 0.95, 0.01) var stick_deadzone := 0.2
+## Whether moving the mouse or the right stick up looks down.
 @export var invert_y := false
 @export_group("Limits")
 ## The lowest look pitch.
@@ -59,10 +64,12 @@ func _component_physics_process(delta: float) -> void:
 		UltraInputActions.LOOK_LEFT,
 		UltraInputActions.LOOK_RIGHT,
 		UltraInputActions.LOOK_DOWN,
-		UltraInputActions.LOOK_UP
+		UltraInputActions.LOOK_UP,
+		stick_deadzone
 	)
 	if stick != Vector2.ZERO:
-		turn(-stick.x * stick_speed * delta, stick.y * stick_speed * delta)
+		var y_sign := -1.0 if invert_y else 1.0
+		turn(-stick.x * stick_speed * delta, y_sign * stick.y * stick_speed * delta)
 
 
 func _get_configuration_warnings() -> PackedStringArray:

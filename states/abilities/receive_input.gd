@@ -10,11 +10,19 @@ extends UltraAbility
 
 const AbilityWarnings := preload("ability_warnings.gd")
 
+@export_group("Buttons")
+## Whether a press of crouch switches crouching on and off; off: crouch while it is held.
+## The options menu sets it.
+@export var toggle_crouch := false
+## Whether a press of run switches running on and off (it also goes off when the movement
+## stops); off: run while it is held. The options menu sets it.
+@export var toggle_run := false
+
 ## Jump was pressed this frame.
 var jump_pressed := false
-## Crouch is held.
+## Crouch is held (or, with [member toggle_crouch], switched on).
 var crouch_held := false
-## Run is held.
+## Run is held (or, with [member toggle_run], switched on).
 var run_held := false
 
 
@@ -34,8 +42,28 @@ func _component_physics_process(_delta: float) -> void:
 		UltraInputActions.MOVE_FORWARD
 	)
 	jump_pressed = Input.is_action_just_pressed(UltraInputActions.JUMP)
-	crouch_held = Input.is_action_pressed(UltraInputActions.CROUCH)
-	run_held = Input.is_action_pressed(UltraInputActions.RUN)
+	crouch_held = button_state(
+		crouch_held,
+		Input.is_action_pressed(UltraInputActions.CROUCH),
+		Input.is_action_just_pressed(UltraInputActions.CROUCH),
+		toggle_crouch
+	)
+	run_held = button_state(
+		run_held,
+		Input.is_action_pressed(UltraInputActions.RUN),
+		Input.is_action_just_pressed(UltraInputActions.RUN),
+		toggle_run
+	)
+	if toggle_run and player.movement == Vector2.ZERO:
+		run_held = false
+
+
+## A hold-or-toggle button's state this frame: held ([param toggle] off) follows
+## [param pressed]; toggled flips [param was_on] on every new press ([param just_pressed]).
+static func button_state(was_on: bool, pressed: bool, just_pressed: bool, toggle: bool) -> bool:
+	if not toggle:
+		return pressed
+	return not was_on if just_pressed else was_on
 
 
 func _disabled() -> void:

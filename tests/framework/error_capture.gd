@@ -8,6 +8,8 @@ extends Logger
 var errors: Array[Dictionary] = []
 ## Every line printed meanwhile (print, print_rich, printerr).
 var printed: Array[String] = []
+## Every warning logged meanwhile ([method @GlobalScope.push_warning]): not errors, kept apart.
+var warnings: Array[String] = []
 
 var _mutex := Mutex.new()
 
@@ -22,9 +24,12 @@ func _log_error(
 	error_type: int,
 	_script_backtraces: Array[ScriptBacktrace]
 ) -> void:
-	if error_type == ERROR_TYPE_WARNING:
-		return
 	var message := rationale if not rationale.is_empty() else code
+	if error_type == ERROR_TYPE_WARNING:
+		_mutex.lock()
+		warnings.append(message)
+		_mutex.unlock()
+		return
 	_mutex.lock()
 	errors.append({"message": message, "file": file, "line": line, "function": function})
 	_mutex.unlock()
@@ -51,4 +56,5 @@ func clear() -> void:
 	_mutex.lock()
 	errors.clear()
 	printed.clear()
+	warnings.clear()
 	_mutex.unlock()

@@ -49,6 +49,9 @@ class FrameClock:
 ## Call [code]super()[/code] first when a suite overrides it.
 func before_each() -> void:
 	reported_errors.clear()
+	# No settings file: every player starts with its scene's own values, whatever the options
+	# menu saved on this machine, and no test writes the developer's settings.
+	ProjectSettings.set_setting(UltraSettings.FILE_SETTING, "")
 	_errors = ErrorCapture.new()
 	OS.add_logger(_errors)
 	_clock = FrameClock.new()
@@ -84,6 +87,7 @@ func after_each() -> void:
 	if _errors != null:
 		OS.remove_logger(_errors)
 		_errors = null
+	ProjectSettings.set_setting(UltraSettings.FILE_SETTING, null)
 
 
 #region Near-equality
@@ -235,6 +239,12 @@ func logged_errors() -> PackedStringArray:
 ## The lines printed since this test started.
 func printed_lines() -> Array[String]:
 	return [] as Array[String] if _errors == null else _errors.printed.duplicate()
+
+
+## The warnings logged since this test started ([method @GlobalScope.push_warning]; a warning
+## fails no test).
+func logged_warnings() -> Array[String]:
+	return [] as Array[String] if _errors == null else _errors.warnings.duplicate()
 
 
 ## Asserts that no engine error was logged since this test started.

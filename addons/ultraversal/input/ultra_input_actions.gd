@@ -40,6 +40,8 @@ const SLIDE := &"slide"
 const ROLL := &"roll"
 ## First ↔ third person (V, Back).
 const TOGGLE_VIEW := &"toggle_view"
+## Pause the game and open the options menu / close it (Esc, Start).
+const PAUSE := &"pause"
 ## Play the debug replay back / return (F5).
 const DEBUG_REPLAY := &"debug_replay"
 ## Save the debug replay (F6).
@@ -71,6 +73,7 @@ const BINDINGS := {
 	SLIDE: [["key", KEY_X], ["button", JOY_BUTTON_X]],
 	ROLL: [["key", KEY_Q], ["button", JOY_BUTTON_Y]],
 	TOGGLE_VIEW: [["key", KEY_V], ["button", JOY_BUTTON_BACK]],
+	PAUSE: [["key", KEY_ESCAPE], ["button", JOY_BUTTON_START]],
 	DEBUG_REPLAY: [["key", KEY_F5]],
 	DEBUG_REPLAY_SAVE: [["key", KEY_F6]],
 	DEBUG_OVERLAY: [["key", KEY_F3]],
