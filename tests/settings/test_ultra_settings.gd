@@ -76,9 +76,9 @@ func test_a_wrong_value_falls_back_alone_with_a_warning() -> void:
 	_write(
 		(
 			(
-				"[look]\ninvert_y = true\nstick_speed = \"fast\"\n[view]\ncamera_motion = 5.0\n"
-				+ "field_of_view = 95\n[bindings]\njump = PackedStringArray(\"key:Nonsense\")\n"
-				+ "run = PackedStringArray(\"key:K\")\n"
+				'[look]\ninvert_y = true\nstick_speed = "fast"\n[view]\ncamera_motion = 5.0\n'
+				+ 'field_of_view = 95\n[bindings]\njump = PackedStringArray("key:Nonsense")\n'
+				+ 'run = PackedStringArray("key:K")\n'
 			)
 			. to_ascii_buffer()
 		)
@@ -116,7 +116,9 @@ func test_binding_texts_round_trip() -> void:
 	var motion := InputEventJoypadMotion.new()
 	motion.axis = JOY_AXIS_RIGHT_Y
 	motion.axis_value = -1.0
-	var expected := PackedStringArray(["key:Space", "mouse_button:2", "joy_button:3", "joy_axis:3:-1"])
+	var expected := PackedStringArray(
+		["key:Space", "mouse_button:2", "joy_button:3", "joy_axis:3:-1"]
+	)
 	var events: Array[InputEvent] = [key, mouse, button, motion]
 	for i in events.size():
 		assert_eq(UltraBindings.to_text(events[i]), expected[i], "text of %s" % events[i])
@@ -124,7 +126,9 @@ func test_binding_texts_round_trip() -> void:
 		assert_true(UltraBindings.same_binding(back, events[i]), "%s read back" % expected[i])
 	assert_eq(UltraBindings.display_name(button), "Y")
 	assert_eq(UltraBindings.display_name(motion), "Right stick ↑")
-	for bad: String in ["", "key:", "key:NoSuchKey", "joy_button:x", "joy_axis:3:2", "mouse_button:0", "x:1"]:
+	for bad: String in [
+		"", "key:", "key:NoSuchKey", "joy_button:x", "joy_axis:3:2", "mouse_button:0", "x:1"
+	]:
 		assert_null(UltraBindings.from_text(bad), "'%s' is no binding" % bad)
 
 

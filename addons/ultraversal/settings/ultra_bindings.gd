@@ -165,7 +165,9 @@ static func display_name(event: InputEvent) -> String:
 		return BUTTON_NAMES.get(button.button_index, "Button %d" % button.button_index)
 	var motion := event as InputEventJoypadMotion
 	if motion != null:
-		var names: Array = AXIS_NAMES.get(motion.axis, ["Axis %d −" % motion.axis, "Axis %d +" % motion.axis])
+		var names: Array = AXIS_NAMES.get(
+			motion.axis, ["Axis %d −" % motion.axis, "Axis %d +" % motion.axis]
+		)
 		return names[1] if motion.axis_value >= 0.0 else names[0]
 	return "—"
 

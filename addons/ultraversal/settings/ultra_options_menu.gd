@@ -30,7 +30,8 @@ signal settings_applied(settings: UltraSettings)
 ## it and took the old one ([code]&""[/code] for none).
 signal binding_changed(action: StringName, swapped_with: StringName)
 
-## The sliders: [code][property, label, lowest, highest, step, format, shown as value × scale][/code].
+## The sliders: property → [code][label, lowest, highest, step, format, scale][/code] (the
+## value is shown multiplied by the scale).
 const SLIDERS := {
 	"mouse_sensitivity": ["Mouse sensitivity", 0.0005, 0.012, 0.0001, "%.1f", 1000.0],
 	"stick_speed": ["Gamepad look speed", 0.5, 10.0, 0.1, "%.1f rad/s", 1.0],
@@ -39,7 +40,7 @@ const SLIDERS := {
 	"camera_motion": ["Camera motion", 0.0, 1.0, 0.05, "%d %%", 100.0],
 	"head_bob": ["Head bob", 0.0, 1.0, 0.05, "%d %%", 100.0],
 }
-## The switches: [code][property, label, text when on, text when off][/code].
+## The switches: property → [code][label, text when on, text when off][/code].
 const SWITCHES := {
 	"invert_y": ["Invert Y", "On", "Off"],
 	"toggle_crouch": ["Crouch", "Toggle", "Hold"],
@@ -290,7 +291,9 @@ func _begin_capture(action: StringName, kind: int) -> void:
 	_capture_kind = kind
 	_capture_left = CAPTURE_SECONDS
 	var what := (
-		"a key or mouse button" if kind == UltraBindings.KIND_KEYBOARD else "a gamepad button or stick"
+		"a key or mouse button"
+		if kind == UltraBindings.KIND_KEYBOARD
+		else "a gamepad button or stick"
 	)
 	_status_text("Press %s for %s (Esc cancels)." % [what, _action_label(action)])
 	var button := _binding_buttons.get("%s/%d" % [action, kind]) as Button
