@@ -13,9 +13,9 @@ extends Node3D
 ## [member kill_plane] puts the player back on the spawn or, once on the line, on its start, and
 ## a run in progress starts over (a fall never counts as a finish).
 ## [br][method tour_steps] is the scripted input that `make play` runs on a machine without a
-## display (and the course test plays for a minute): a drop, a run, a skid, a crouch, a jump, a
-## turn and a walk into a wall, then the parkour line ([method parkour_run_steps]), with README
-## pictures.
+## display (and the course test plays for a minute): a look at the options menu (Esc), a drop,
+## a run, a skid, a crouch, a jump, a turn and a walk into a wall, then the parkour line
+## ([method parkour_run_steps]), with README pictures.
 
 ## Emitted when the player enters the finish trigger during a run; [param seconds] of run time.
 signal run_finished(seconds: float)
@@ -129,6 +129,12 @@ func tour_steps() -> Array[Dictionary]:
 		{"hold": ["toggle_view"], "frames": 1},
 		{"wait": 20},
 		{"shot": "standing", "picture": IMAGES + "standing.jpg"},
+		{"wait": 1},
+		{"hold": ["pause"], "frames": 1},
+		{"wait": 1},
+		{"shot": "options", "picture": IMAGES + "options_menu.jpg"},
+		{"hold": ["pause"], "frames": 1},
+		{"wait": 1},
 		{"hold": ["move_forward"], "frames": 62},
 		{"shot": "falling", "picture": IMAGES + "falling.jpg"},
 		{"hold": ["move_forward"], "frames": 30},

@@ -6,8 +6,8 @@ extends SceneTree
 ## it as a scene, plays it, holds W (a physical key event, through the player's default
 ## bindings) for 2 s and measures how far the player walked; pushes the gamepad's sticks (walk,
 ## look); then presses F3, F4 and F5 and checks the overlay, the live cast drawing and the
-## replay answered. Prints
-## [code]PACKAGE_CHECK …[/code] lines; exit code 1 when anything failed.
+## replay answered, and that Esc opens the options menu (the game paused) and closes it.
+## Prints [code]PACKAGE_CHECK …[/code] lines; exit code 1 when anything failed.
 ## [br]tools/package_check.py copies it to the checked project's root.
 
 ## Where the addon download puts the ready player.
@@ -44,6 +44,7 @@ func _run() -> void:
 		_fail("the player moved %.2f m, less than %.1f m" % [moved.length(), MIN_DISTANCE])
 	await _check_gamepad(player as UltraPlayer)
 	await _check_debug_keys(player)
+	await _check_options_menu(player)
 	_check_preview_model()
 	print("PACKAGE_CHECK %s" % ("passed" if _failures == 0 else "%d failed" % _failures))
 	quit(0 if _failures == 0 else 1)
@@ -99,6 +100,18 @@ func _check_gamepad(player: UltraPlayer) -> void:
 	print("PACKAGE_CHECK left stick: moved %.2f m in 1 s" % moved.length())
 	_expect(moved.length() >= MIN_DISTANCE / 2.0, "the left stick walks the player")
 	_expect(not is_equal_approx(player.look_angle.x, look.x), "the right stick turns the look")
+
+
+## Esc opens the options menu and pauses the game; Esc again closes it and the game runs.
+func _check_options_menu(player: Node) -> void:
+	var menu := player.get("options_menu") as UltraOptionsMenu
+	_expect(menu != null, "the player has its options menu")
+	if menu == null:
+		return
+	await _tap(KEY_ESCAPE)
+	_expect(menu.is_open() and paused, "Esc opens the options menu and pauses the game")
+	await _tap(KEY_ESCAPE)
+	_expect(not menu.is_open() and not paused, "Esc again closes it and the game runs")
 
 
 ## F3 toggles the overlay, F4 the live cast drawing, F5 starts and ends the replay.

@@ -52,6 +52,9 @@ const SECTIONS := {
 	"View": ["field_of_view", "camera_motion", "head_bob"],
 	"Buttons": ["toggle_crouch", "toggle_run"],
 }
+## The panel's smallest size, pixels (it fits a 1152×648 window; the halves scroll when the
+## window is smaller).
+const PANEL_SIZE := Vector2(1100.0, 600.0)
 ## Seconds a rebinding waits for the new input before it gives up.
 const CAPTURE_SECONDS := 6.0
 
@@ -337,7 +340,7 @@ func _build() -> void:
 	center.set_anchors_and_offsets_preset(Control.PRESET_FULL_RECT)
 	_root.add_child(center)
 	var panel := PanelContainer.new()
-	panel.custom_minimum_size = Vector2(760.0, 600.0)
+	panel.custom_minimum_size = PANEL_SIZE
 	center.add_child(panel)
 	var column := VBoxContainer.new()
 	panel.add_child(column)
@@ -345,14 +348,12 @@ func _build() -> void:
 	title.text = "Options"
 	title.theme_type_variation = &"HeaderLarge"
 	column.add_child(title)
-	var scroll := ScrollContainer.new()
-	scroll.size_flags_vertical = Control.SIZE_EXPAND_FILL
-	scroll.horizontal_scroll_mode = ScrollContainer.SCROLL_MODE_DISABLED
-	scroll.follow_focus = true
-	column.add_child(scroll)
-	var rows := VBoxContainer.new()
-	rows.size_flags_horizontal = Control.SIZE_EXPAND_FILL
-	scroll.add_child(rows)
+	# Two scrolling halves side by side: the settings, the bindings.
+	var halves := HBoxContainer.new()
+	halves.size_flags_vertical = Control.SIZE_EXPAND_FILL
+	halves.add_theme_constant_override(&"separation", 32)
+	column.add_child(halves)
+	var rows := _add_half(halves)
 	for section: String in SECTIONS:
 		_add_heading(rows, section)
 		for property: String in SECTIONS[section]:
@@ -360,8 +361,9 @@ func _build() -> void:
 				_add_slider(rows, property)
 			else:
 				_add_switch(rows, property)
-	_add_heading(rows, "Bindings")
-	_add_bindings(rows)
+	var binding_rows := _add_half(halves)
+	_add_heading(binding_rows, "Bindings")
+	_add_bindings(binding_rows)
 	_status = Label.new()
 	_status.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
 	_status.custom_minimum_size.y = 48.0
@@ -382,6 +384,19 @@ func _build() -> void:
 	_first_focus = _controls[SECTIONS.values()[0][0]]
 
 
+## A scrolling column of rows in [param halves]; returns the box the rows go in.
+func _add_half(halves: HBoxContainer) -> VBoxContainer:
+	var scroll := ScrollContainer.new()
+	scroll.size_flags_horizontal = Control.SIZE_EXPAND_FILL
+	scroll.horizontal_scroll_mode = ScrollContainer.SCROLL_MODE_DISABLED
+	scroll.follow_focus = true
+	halves.add_child(scroll)
+	var rows := VBoxContainer.new()
+	rows.size_flags_horizontal = Control.SIZE_EXPAND_FILL
+	scroll.add_child(rows)
+	return rows
+
+
 func _add_heading(rows: VBoxContainer, text: String) -> void:
 	var heading := Label.new()
 	heading.text = text
@@ -394,7 +409,7 @@ func _add_row(rows: VBoxContainer, text: String) -> HBoxContainer:
 	rows.add_child(row)
 	var label := Label.new()
 	label.text = text
-	label.custom_minimum_size.x = 260.0
+	label.custom_minimum_size.x = 190.0
 	row.add_child(label)
 	return row
 
@@ -421,7 +436,7 @@ func _add_slider(rows: VBoxContainer, property: String) -> void:
 	row.add_child(slider)
 	_light_row_on_focus(row, slider)
 	var value_label := Label.new()
-	value_label.custom_minimum_size.x = 120.0
+	value_label.custom_minimum_size.x = 96.0
 	value_label.horizontal_alignment = HORIZONTAL_ALIGNMENT_RIGHT
 	row.add_child(value_label)
 	_controls[property] = slider
