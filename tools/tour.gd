@@ -71,6 +71,8 @@ func _run() -> void:
 		printerr("tour: cannot load scene '%s'" % scene_path)
 		quit(1)
 		return
+	# The pictures show the scenes' own settings, not the options this machine saved.
+	ProjectSettings.set_setting(UltraSettings.FILE_SETTING, "")
 	var scene := packed.instantiate()
 	root.add_child(scene)
 	current_scene = scene

@@ -96,7 +96,8 @@ func _remove_preview() -> void:
 	_preview = null
 
 
-## Shows the preview model's setting in Project Settings (saved only when changed).
+## Shows the preview model's and the settings file's Project Settings (saved only when
+## changed).
 func _register_settings() -> void:
 	if not ProjectSettings.has_setting(PREVIEW_MODEL_SETTING):
 		ProjectSettings.set_setting(PREVIEW_MODEL_SETTING, DEFAULT_PREVIEW_MODEL)
@@ -113,3 +114,9 @@ func _register_settings() -> void:
 		)
 	)
 	ProjectSettings.set_as_basic(PREVIEW_MODEL_SETTING, true)
+	# The options menu's settings file (UltraSettings): a path, or empty for none.
+	var file_setting := UltraSettings.FILE_SETTING
+	if not ProjectSettings.has_setting(file_setting):
+		ProjectSettings.set_setting(file_setting, UltraSettings.DEFAULT_FILE)
+	ProjectSettings.set_initial_value(file_setting, UltraSettings.DEFAULT_FILE)
+	ProjectSettings.add_property_info({"name": file_setting, "type": TYPE_STRING})
