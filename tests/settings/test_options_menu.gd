@@ -114,6 +114,26 @@ func test_a_rebound_jump_key_jumps_and_the_old_one_does_not() -> void:
 	assert_true(await until_state("Jumping", 10), "K jumps: %s" % [states])
 
 
+func test_esc_cancels_a_rebinding_and_leaves_the_menu_open() -> void:
+	await spawn(Vector3.ZERO)
+	var menu := player.options_menu
+	menu.open()
+	var button := menu.control_for("%s/%d" % [UltraInputActions.RUN, UltraBindings.KIND_GAMEPAD])
+	button.grab_focus()
+	await _ui(&"ui_accept")
+	assert_eq(menu.capturing_action(), UltraInputActions.RUN, "waiting for the new input")
+	await _key(KEY_K)
+	assert_eq(menu.capturing_action(), UltraInputActions.RUN, "a key is no gamepad input")
+	await _key(KEY_ESCAPE)
+	assert_eq(menu.capturing_action(), &"", "Esc cancelled it")
+	assert_true(menu.is_open(), "the same Esc did not close the menu")
+	assert_eq(UltraBindings.describe(UltraInputActions.RUN, UltraBindings.KIND_GAMEPAD), "L3")
+	assert_string_contains(menu.status_text(), "Cancelled")
+	# Control: the next Esc closes it.
+	await _key(KEY_ESCAPE)
+	assert_false(menu.is_open(), "the next Esc closes the menu")
+
+
 func test_a_conflict_is_shown_and_resolved_by_a_swap() -> void:
 	await spawn(Vector3.ZERO)
 	var menu := player.options_menu
