@@ -134,6 +134,29 @@ func test_esc_cancels_a_rebinding_and_leaves_the_menu_open() -> void:
 	assert_false(menu.is_open(), "the next Esc closes the menu")
 
 
+func test_an_invalid_setting_or_binding_is_reported_and_changes_nothing() -> void:
+	await spawn(Vector3.ZERO)
+	var menu := player.options_menu
+	var before := menu.settings.copy()
+	menu.set_setting("no_such_setting", 1.0)
+	assert_error_reported("no setting 'no_such_setting'")
+	menu.set_setting("field_of_view", "wide")
+	assert_error_reported("field_of_view")
+	menu.set_setting("camera_motion", NAN)
+	assert_error_reported("not a finite number")
+	menu.rebind(&"no_such_action", UltraBindings.from_text("key:K"))
+	assert_error_reported("no_such_action")
+	menu.rebind(UltraInputActions.JUMP, InputEventMouseMotion.new())
+	assert_error_reported("not an input")
+	assert_true(menu.settings.equals(before), "nothing changed")
+	assert_eq(UltraBindings.describe(UltraInputActions.JUMP, UltraBindings.KIND_KEYBOARD), "Space")
+	# Control: a valid value is taken, clamped to its range.
+	menu.set_setting("camera_motion", 3.0)
+	assert_eq(menu.settings.camera_motion, 1.0, "clamped")
+	menu.set_setting("field_of_view", 90)
+	assert_eq(player.view_fov, 90.0, "a whole number of degrees")
+
+
 func test_a_conflict_is_shown_and_resolved_by_a_swap() -> void:
 	await spawn(Vector3.ZERO)
 	var menu := player.options_menu

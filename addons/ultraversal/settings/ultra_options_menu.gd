@@ -141,13 +141,35 @@ func save() -> Error:
 	return settings.save_file(file_path()) if settings != null else OK
 
 
-## Sets the setting [param property] (a property of [UltraSettings]) to [param value] and
-## applies it.
+## Sets the setting [param property] (a value of [constant UltraSettings.VALUES]) to
+## [param value] (a number is clamped to its range) and applies it. An unknown setting or a
+## value of the wrong type is reported ([signal StateMachine.error_reported]) and changes
+## nothing.
 func set_setting(property: String, value: Variant) -> void:
-	if settings == null or not property in settings or property in ["bindings", "warning"]:
+	if settings == null:
 		return
-	settings.set(property, value)
-	_changed()
+	for spec: Array in UltraSettings.VALUES:
+		if spec[1] != property:
+			continue
+		var current: Variant = settings.get(property)
+		if current is bool and value is bool:
+			settings.set(property, value)
+		elif current is float and (value is float or value is int):
+			var low: float = spec[2]
+			var high: float = spec[3]
+			var number: float = value
+			if not is_finite(number):
+				_report("set_setting(%s): %s is not a finite number" % [property, value])
+				return
+			settings.set(property, clampf(number, low, high))
+		else:
+			_report(
+				"set_setting(%s): %s is not a %s" % [property, value, type_string(typeof(current))]
+			)
+			return
+		_changed()
+		return
+	_report("set_setting: there is no setting '%s'" % property)
 
 
 ## Returns every setting to [member defaults] and every rebindable action to its default
@@ -176,7 +198,10 @@ func rebindable_actions() -> Array[StringName]:
 ## had it takes [param action]'s old one); returns that other action or [code]&""[/code].
 func rebind(action: StringName, binding: InputEvent) -> StringName:
 	var actions_now := rebindable_actions()
-	if settings == null or not actions_now.has(action) or binding == null:
+	if settings == null:
+		return &""
+	if not actions_now.has(action) or UltraBindings.kind_of(binding) == UltraBindings.KIND_NONE:
+		_report("rebind(%s, %s): not an action of the menu or not an input" % [action, binding])
 		return &""
 	var other := UltraBindings.rebind(action, binding, actions_now)
 	settings.remember_binding(action)
@@ -511,6 +536,14 @@ func _status_text(text: String) -> void:
 ## The status line's text (the last rebinding's message, a conflict's resolution).
 func status_text() -> String:
 	return "" if _status == null else _status.text
+
+
+func _report(message: String) -> void:
+	var server := get_node_or_null(^"/root/StateMachine") as UltraComponent.StateMachineScript
+	if server != null:
+		server.report_error(self, "Options: " + message)
+	else:
+		push_error("[ultraversal] Options: " + message)
 
 
 static func _action_label(action: StringName) -> String:
