@@ -21,6 +21,8 @@ func _init() -> void:
 
 
 func _run() -> void:
+	# Played with the scenes' own settings, not the options this machine saved.
+	ProjectSettings.set_setting(UltraSettings.FILE_SETTING, "")
 	var options := {}
 	for argument in OS.get_cmdline_user_args():
 		var parts := argument.trim_prefix("--").split("=", true, 1)

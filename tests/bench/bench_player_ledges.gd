@@ -33,6 +33,8 @@ func _initialize() -> void:
 
 
 func _run() -> void:
+	# Measured with the scenes' own settings, not the options this machine saved.
+	ProjectSettings.set_setting(UltraSettings.FILE_SETTING, "")
 	print("# Godot %s, %s" % [Engine.get_version_info()["string"], OS.get_processor_name()])
 	UltraInputActions.ensure_registered()
 	var best: Array[float] = [INF, INF, INF]
