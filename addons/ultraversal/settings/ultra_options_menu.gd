@@ -82,6 +82,7 @@ var defaults: UltraSettings
 
 var _root: Control
 var _status: Label
+var _status_message := ""
 var _first_focus: Control
 ## Property → its slider or switch.
 var _controls: Dictionary = {}
@@ -106,7 +107,8 @@ func _ready() -> void:
 	UltraInputActions.ensure_registered()
 	if theme == null:
 		theme = load("res://addons/ultraversal/settings/options_theme.tres") as Theme
-	_build()
+	# The controls are built when the menu first opens: a player that never opens it (every
+	# crowd member, every test) does not pay for them.
 	_start_alone.call_deferred()
 
 
@@ -248,6 +250,7 @@ func is_open() -> bool:
 func open() -> void:
 	if is_open() or not is_inside_tree():
 		return
+	_ensure_built()
 	_was_paused = get_tree().paused
 	if pause_game:
 		get_tree().paused = true
@@ -345,9 +348,16 @@ func _end_capture() -> void:
 ## The control of the setting [param property] (a [Slider] or a [CheckButton]), or the binding
 ## button of [param property] = [code]"<action>/<kind>"[/code]; [code]null[/code] for none.
 func control_for(property: String) -> Control:
+	_ensure_built()
 	if _controls.has(property):
 		return _controls[property]
 	return _binding_buttons.get(property) as Control
+
+
+func _ensure_built() -> void:
+	if _root == null:
+		_build()
+		_refresh()
 
 
 func _build() -> void:
@@ -392,6 +402,7 @@ func _build() -> void:
 	_status = Label.new()
 	_status.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
 	_status.custom_minimum_size.y = 48.0
+	_status.text = _status_message
 	column.add_child(_status)
 	var buttons := HBoxContainer.new()
 	buttons.alignment = BoxContainer.ALIGNMENT_END
@@ -529,13 +540,14 @@ func _refresh() -> void:
 
 
 func _status_text(text: String) -> void:
+	_status_message = text
 	if _status != null:
 		_status.text = text
 
 
 ## The status line's text (the last rebinding's message, a conflict's resolution).
 func status_text() -> String:
-	return "" if _status == null else _status.text
+	return _status_message
 
 
 func _report(message: String) -> void:
