@@ -4,7 +4,7 @@ extends PlayerStatesTest
 ## the old one does not, the menu works with ui_* actions alone, and it pauses the game.
 
 ## The settings file the suite's players use (deleted after each test).
-const PATH := "user://tests/options_menu_suite.cfg"
+const PATH := "user://test_options_menu_suite.cfg"
 ## A value away from the default for every setting.
 const CHANGED := {
 	"mouse_sensitivity": 0.0065,

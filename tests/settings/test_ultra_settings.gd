@@ -4,7 +4,7 @@ extends ProjectTest
 ## texts (UltraBindings) and the rebinding's swap; hold or toggle (ParkourReceiveInput).
 
 ## The file the suite writes (deleted after each test; never the player's own settings).
-const PATH := "user://tests/settings_suite.cfg"
+const PATH := "user://test_settings_suite.cfg"
 ## Two actions of the suite's own (removed after each test).
 const ACTION_A := &"settings_suite_a"
 const ACTION_B := &"settings_suite_b"
