@@ -71,7 +71,10 @@ func _component_physics_process(delta: float) -> void:
 		_refused = false
 		return
 	held_time += delta
-	var asked := input.jump_pressed or (hold_duration > 0.0 and held_time >= hold_duration)
+	# A jump press waits in the InputBuffer: pressed while the hands were still catching the
+	# ledge, it climbs once they hang.
+	var pressed := ParkourInputBuffer.has_press(self, UltraInputActions.JUMP)
+	var asked := pressed or (hold_duration > 0.0 and held_time >= hold_duration)
 	if not asked or (_refused and not input.jump_pressed):
 		return
 	var target: Script = ParkourClimbingUpMuscleUp if from_hanging else ParkourClimbingUpTopOut
@@ -80,6 +83,7 @@ func _component_physics_process(delta: float) -> void:
 		_refused = true
 		return
 	ledge_data.climb_crouched = room == 1
+	ParkourInputBuffer.take_press(self, UltraInputActions.JUMP)
 	queue_state_switch(target, QueuePolicy.OVERWRITE)
 
 

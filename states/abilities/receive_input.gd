@@ -12,6 +12,8 @@ const AbilityWarnings := preload("ability_warnings.gd")
 
 ## Jump was pressed this frame.
 var jump_pressed := false
+## Jump is held (a jump let go of during the rise is cut short).
+var jump_held := false
 ## Crouch is held.
 var crouch_held := false
 ## Run is held.
@@ -34,12 +36,14 @@ func _component_physics_process(_delta: float) -> void:
 		UltraInputActions.MOVE_FORWARD
 	)
 	jump_pressed = Input.is_action_just_pressed(UltraInputActions.JUMP)
+	jump_held = Input.is_action_pressed(UltraInputActions.JUMP)
 	crouch_held = Input.is_action_pressed(UltraInputActions.CROUCH)
 	run_held = Input.is_action_pressed(UltraInputActions.RUN)
 
 
 func _disabled() -> void:
 	jump_pressed = false
+	jump_held = false
 	crouch_held = false
 	run_held = false
 	var player := entity as UltraPlayer

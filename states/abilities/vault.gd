@@ -7,6 +7,9 @@ extends UltraAbility
 ## motion cast along the vault's path (its rise over the hands, then its glide: [method path_legs])
 ## prove there is room; then the hands go into [member vault_data] and the state switches to
 ## Vaulting.
+## [br][br]While Falling it vaults too, on a jump press: one that waits in the InputBuffer ability
+## (pressed at most its window ago), so a press just before the box is in reach vaults once it
+## is; without a waiting press a fall casts nothing here.
 ##
 ## Each hand's array is a row of vertical rays going forward from the body; the nearest ray that
 ## hits is the obstacle's near edge. A hand is refused when that ray started inside the obstacle
@@ -48,14 +51,17 @@ const RISE_PIECES := 3
 @export_range(0.0, 2.0, 0.01, "suffix:m") var check_height := 1.3
 
 
-## Acts in a jump.
+## Acts in a jump, and in a fall (on a buffered jump press).
 func _acts_in(state: UltraState) -> bool:
-	return state is ParkourJumping
+	return state is ParkourJumping or state is ParkourFalling
 
 
 func _component_physics_process(_delta: float) -> void:
 	var player := entity as UltraPlayer
 	if player == null or vault_data == null or player.movement.y < min_forward_input:
+		return
+	var falling := current_state is ParkourFalling
+	if falling and not ParkourInputBuffer.has_press(self, UltraInputActions.JUMP):
 		return
 	var left := find_hand(player, left_hand_rays)
 	if left == null:
@@ -80,6 +86,8 @@ func _component_physics_process(_delta: float) -> void:
 	vault_data.left_hand_position = left.point
 	vault_data.right_hand_position = right.point
 	vault_data.direction = direction
+	if falling:
+		ParkourInputBuffer.take_press(self, UltraInputActions.JUMP)
 	queue_state_switch(ParkourVaulting, QueuePolicy.OVERWRITE)
 
 

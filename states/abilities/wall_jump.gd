@@ -10,8 +10,9 @@ extends UltraAbility
 ## ([method ParkourLedgeData.may_catch]): one push per wall, the opposite wall of a shaft next.
 ##
 ## In the air the wall is found by one forward ray at chest height ([code]wall_jump/wall[/code],
-## [member wall_ray_height], [member wall_ray_length]); it is cast only on the frame jump is
-## pressed, so the ability costs nothing otherwise. A wall leaning more than
+## [member wall_ray_height], [member wall_ray_length]); it is cast only while a jump press waits
+## in the InputBuffer ability (pressed at most its window ago: a press just before the wall is in
+## reach jumps off it once it is), so the ability costs nothing otherwise. A wall leaning more than
 ## [member max_wall_angle] is refused and its ray marked failed. The wall's normal and collider
 ## go into [member ledge_data] for the WallJumping state.
 
@@ -43,8 +44,7 @@ func _acts_in(state: UltraState) -> bool:
 
 
 func _component_physics_process(_delta: float) -> void:
-	var input := ParkourReceiveInput.of(self)
-	if input == null or not input.jump_pressed or ledge_data == null:
+	if ledge_data == null or not ParkourInputBuffer.has_press(self, UltraInputActions.JUMP):
 		return
 	var state := current_state
 	var player := entity as UltraPlayer
@@ -53,6 +53,7 @@ func _component_physics_process(_delta: float) -> void:
 	if state is ParkourClinging:
 		if player.movement.y >= min_forward_input or player.movement.y <= -min_back_input:
 			return
+		ParkourInputBuffer.take_press(self, UltraInputActions.JUMP)
 		queue_state_switch(ParkourWallJumping, QueuePolicy.OVERWRITE)
 		return
 	var wall := find_wall(player)
@@ -62,6 +63,7 @@ func _component_physics_process(_delta: float) -> void:
 	ledge_data.edge_direction = ParkourLedgeData.edge_direction_of(ledge_data.wall_normal)
 	ledge_data.wall_point = wall.point
 	ledge_data.collider = wall.collider
+	ParkourInputBuffer.take_press(self, UltraInputActions.JUMP)
 	queue_state_switch(ParkourWallJumping, QueuePolicy.OVERWRITE)
 
 
