@@ -41,16 +41,31 @@ extends UltraPlayer
 @export_range(0.0, 3.0, 0.05, "suffix:m") var orbit_height := 1.5
 ## Whether the cameras become current when the player is ready.
 @export var take_camera := true
+## The first-person camera's feel (speed FOV, landing dip, roll; optional): the View settings
+## below go to it.
+@export var camera_feel: UltraCameraFeel:
+	set(value):
+		camera_feel = value
+		_apply_view_settings()
 @export_group("View")
 ## The first-person field of view at rest, in degrees; the camera's feel widens it with speed.
 ## The options menu sets it.
-@export_range(50.0, 120.0, 1.0, "suffix:°") var view_fov := 80.0
+@export_range(50.0, 120.0, 1.0, "suffix:°") var view_fov := 80.0:
+	set(value):
+		view_fov = value
+		_apply_view_settings()
 ## How much of the camera's motion (speed FOV, landing dip, roll) is shown: 1 all, 0 none — for
 ## comfort. The options menu sets it.
-@export_range(0.0, 1.0, 0.05) var camera_motion := 1.0
+@export_range(0.0, 1.0, 0.05) var camera_motion := 1.0:
+	set(value):
+		camera_motion = value
+		_apply_view_settings()
 ## How much of the head bone's bob the first-person camera follows: 1 all, 0 a steady view.
 ## The options menu sets it.
-@export_range(0.0, 1.0, 0.05) var head_bob := 1.0
+@export_range(0.0, 1.0, 0.05) var head_bob := 1.0:
+	set(value):
+		head_bob = value
+		_apply_view_settings()
 @export_group("HUD")
 ## The label showing the state and the speed (optional).
 @export var hud_label: Label
@@ -72,6 +87,7 @@ func _ready() -> void:
 		player_model.slots_updated.connect(_publish_slots)
 		if player_model.head != null:
 			player_model.head.camera = first_person_camera
+	_apply_view_settings()
 	_apply_view()
 
 
@@ -118,6 +134,19 @@ func _get_configuration_warnings() -> PackedStringArray:
 
 func _publish_slots() -> void:
 	set_body_slots(player_model.get_slot_transforms_relative_to(self, _body_slots))
+	if camera_feel != null:
+		camera_feel.apply_to_camera()
+
+
+## Hands the View settings to the camera's feel (or the field of view to the camera itself when
+## there is no feel).
+func _apply_view_settings() -> void:
+	if camera_feel != null:
+		camera_feel.base_fov = view_fov
+		camera_feel.motion = camera_motion
+		camera_feel.head_bob = head_bob
+	elif first_person_camera != null:
+		first_person_camera.fov = view_fov
 
 
 func _place_orbit_camera() -> void:
