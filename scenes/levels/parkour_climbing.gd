@@ -121,8 +121,9 @@ static func shaft_climb_steps(picture: String = "") -> Array[Dictionary]:
 	var steps: Array[Dictionary] = [
 		{"hold": ["look_right"], "frames": 31},
 		{"wait": 15},
-		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"hold": ["move_forward"], "frames": 10},
+		# Jump held (a whole jump) until just before the wall jump's press.
+		{"hold": ["move_forward", "jump"], "frames": 10},
+		{"hold": ["move_forward"], "frames": 1},
 		{"hold": ["jump"], "frames": 1},
 		# The view turns up the shaft (the camera's pitch only: the moves follow the body).
 		{"hold": ["look_up"], "frames": 8},

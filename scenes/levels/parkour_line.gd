@@ -68,6 +68,7 @@ func tour_steps() -> Array[Dictionary]:
 		{"hold": ["move_forward", "jump"], "frames": 1},
 		{"hold": ["move_forward"], "frames": 123},
 		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"hold": ["move_forward"], "frames": 90},
+		{"hold": ["move_forward", "jump"], "frames": 28},
+		{"hold": ["move_forward"], "frames": 62},
 		{"wait": 30},
 	]

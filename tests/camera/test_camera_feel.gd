@@ -10,6 +10,7 @@ var rolls: Array[float] = []
 
 func before_each() -> void:
 	super()
+	full_jumps = false
 	fovs.clear()
 	rolls.clear()
 

@@ -15,6 +15,10 @@ var feet: Array[Vector3] = [Vector3.ZERO, Vector3.ZERO]
 var hands: Array[Vector3] = [Vector3.ZERO, Vector3.ZERO]
 ## How many skeleton updates ran since the spawn.
 var skeleton_updates := 0
+## Whether [method spawn] turns the variable jump height off (Jumping's
+## [member ParkourJumping.tap_height_share] 1): the suites that tap jump for one frame to mean a
+## whole jump (written before it) keep their arcs; the suites of the jump's feel set it false.
+var full_jumps := true
 
 
 func before_each() -> void:
@@ -23,6 +27,7 @@ func before_each() -> void:
 	feet = [Vector3.ZERO, Vector3.ZERO]
 	hands = [Vector3.ZERO, Vector3.ZERO]
 	skeleton_updates = 0
+	full_jumps = true
 	StateMachine.state_switched.connect(_on_switched)
 	level = add_node(LevelBuilder.new()) as LevelBuilder
 
@@ -41,6 +46,10 @@ func spawn(at: Vector3, frames: int = 10, look_yaw: float = 0.0) -> ParkourPlaye
 	player.position = at
 	player.look_angle = Vector2(look_yaw, 0.0)
 	player.body_y_rotation = look_yaw
+	if full_jumps:
+		var jumping := player.get_node_or_null(^"States/Jumping") as ParkourJumping
+		if jumping != null:
+			jumping.tap_height_share = 1.0
 	level.add_child(player)
 	var skeleton := player.player_model.skeleton
 	skeleton.skeleton_updated.connect(_capture_extremities.bind(skeleton))

@@ -8,6 +8,11 @@ const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timel
 const COYOTE_FRAMES := 6
 
 
+func before_each() -> void:
+	super()
+	full_jumps = false  # the real player's jump, variable height on
+
+
 func _tower(height: float) -> void:
 	level.add_floor(Vector2(40, 40))
 	level.add_box(Vector3(3, height, 3), Vector3(0, height * 0.5, 0))

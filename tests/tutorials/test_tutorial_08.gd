@@ -171,3 +171,53 @@ func test_casts_are_grouped_by_what_made_them() -> void:
 	assert_eq(Tutorial.cast_group("vault/left_hand/2,0"), "vault/left_hand")
 	assert_eq(Tutorial.cast_group("vault/path"), "vault/path")
 	assert_eq(Tutorial.cast_group("rolling/floor"), "rolling/floor")
+
+
+## Runs tour steps (holds and waits) on the tutorial as [code]tools/tour.gd[/code] does.
+func _run_steps(steps: Array[Dictionary]) -> void:
+	var held: Array[StringName] = []
+	for step in steps:
+		var wanted: Array[StringName] = []
+		for action: String in step.get("hold", []):
+			wanted.append(StringName(action))
+		# Like the tour: what stays held is not pressed again.
+		for action in held:
+			if not wanted.has(action):
+				release(action)
+		for action in wanted:
+			if not held.has(action):
+				hold(action)
+		held = wanted
+		await step_physics(step.get("wait", step.get("frames", 1)) as int)
+	release_all()
+
+
+func test_the_forgiveness_station_shows_a_coyote_jump_and_a_buffered_one() -> void:
+	var coyote_windows: Array[int] = []
+	var waiting_presses: Array[int] = []
+	var collect := func(records: Array[UltraCastRecord]) -> void:
+		for record in records:
+			if record.id == "jump/coyote_window":
+				coyote_windows.append(Engine.get_physics_frames())
+			elif record.id == "input_buffer/jump" and record.success:
+				waiting_presses.append(Engine.get_physics_frames())
+	player.frame_casts_finished.connect(collect)
+	await _run_steps(Tutorial.forgiveness_steps())
+	player.frame_casts_finished.disconnect(collect)
+	assert_eq(tutorial.station, 4, "at the forgiveness station")
+	assert_true(
+		went_through(["Falling", "Jumping", "Falling", "LandingContact", "Jumping"]),
+		"a coyote jump off the ledge, then a jump on landing: %s" % [states]
+	)
+	assert_eq(coyote_windows.size(), 4, "the coyote window drawn on the fall's frames before it")
+	assert_gt(waiting_presses.size(), 2, "the waiting press drawn, reaching the ground")
+	assert_true(tutorial.forgiveness_text().begins_with("Coyote: "), "the panel's line")
+	assert_no_engine_errors()
+
+
+## Whether [param sequence] appears in [member states], in a row.
+func went_through(sequence: Array[String]) -> bool:
+	for start in states.size() - sequence.size() + 1:
+		if states.slice(start, start + sequence.size()) == sequence:
+			return true
+	return false

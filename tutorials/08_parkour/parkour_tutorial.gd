@@ -1,26 +1,32 @@
 extends Node3D
-## Tutorial 08 — parkour moves: one station per move (vault, roll, slide, crawl), each with a
-## sign saying what to press and which casts decide it, and the player's casts drawn live.
+## Tutorial 08 — parkour moves: one station per move (vault, roll, slide, crawl) and one for the
+## jump's forgiveness (coyote time, input buffering), each with a sign saying what to press and
+## which casts decide it, and the player's casts drawn live.
 ##
 ## Every physics frame the player's casts ([method UltraPlayer.get_last_frame_casts], sent by
 ## [signal UltraPlayer.frame_casts_finished]) are drawn with UltraFrameDrawer.draw_cast():
 ## green when a cast did what it was meant to (hit when a hit was intended, miss otherwise),
 ## red when not. When a move starts or ends, the casts of the deciding frame stay drawn for
-## [constant DECISION_SECONDS], so you can look at why it happened. Keys 1–4 teleport to the
-## stations. The vault and roll stations are a small copy of [ParkourLine]; the slide bar and
-## the vent are the course section [code]parkour_slide_crawl.tscn[/code].
+## [constant DECISION_SECONDS], so you can look at why it happened. Keys 1–5 teleport to
+## the stations; the panel shows the coyote window and a waiting jump press, frame by frame.
+## The vault and roll stations are a small copy of [ParkourLine]; the slide bar and the vent
+## are the course section [code]parkour_slide_crawl.tscn[/code].
 
 const UltraFrameDrawer := preload("res://addons/ultraversal/debug_draw/ultra_frame_drawer.gd")
 
 ## The moves the stations show: a switch into or out of one of them keeps its casts drawn.
-const MOVES: Array[String] = ["Vaulting", "Rolling", "Sliding", "Crawling"]
+const MOVES: Array[String] = ["Vaulting", "Rolling", "Sliding", "Crawling", "Jumping"]
 ## Seconds the casts of a deciding frame stay drawn.
 const DECISION_SECONDS := 2.0
-## The teleport actions (registered by [method ensure_actions] when missing), keys 1–4.
+## The teleport actions (registered by [method ensure_actions] when missing), keys 1–5.
 const STATION_ACTIONS: Array[StringName] = [
-	&"parkour_station_1", &"parkour_station_2", &"parkour_station_3", &"parkour_station_4"
+	&"parkour_station_1",
+	&"parkour_station_2",
+	&"parkour_station_3",
+	&"parkour_station_4",
+	&"parkour_station_5",
 ]
-const STATION_KEYS: Array[Key] = [KEY_1, KEY_2, KEY_3, KEY_4]
+const STATION_KEYS: Array[Key] = [KEY_1, KEY_2, KEY_3, KEY_4, KEY_5]
 ## Where the vault lane runs (x) and the near faces of its box and its thin wall (z).
 const VAULT_X := 0.0
 const VAULT_BOX_Z := -4.0
@@ -28,6 +34,9 @@ const VAULT_WALL_Z := -9.0
 ## Where the roll tower stands (x) and how high it is (a harsh landing without a roll).
 const ROLL_X := -5.0
 const TOWER_HEIGHT := 6.0
+## Where the forgiveness ledge stands (x) and how high it is (a drop that lands in Moving).
+const LEDGE_X := -10.0
+const LEDGE_HEIGHT := 1.5
 ## The look pitch after a teleport, radians (a little down, so the rays are in view).
 const LOOK_PITCH := -0.3
 ## The stations, in key order: name, the move's state, what to press, which casts decide it,
@@ -87,8 +96,23 @@ const STATIONS: Array[Dictionary] = [
 			+ " the body is red under the vent's roof: no room to stand."
 		),
 	},
+	{
+		"name": "Forgiveness",
+		"move": "Jumping",
+		"press": "W off the ledge, Space a little late (coyote) or just before landing (buffer)",
+		"casts": "jump/coyote_window, jump/coyote, input_buffer/jump",
+		"rule":
+		(
+			"Walked off an edge, a jump still comes within coyote time (0.1 s, Jump's"
+			+ " coyote_time): jump/coyote_window runs from where the feet left the ground while it"
+			+ " is open. A press in the air waits in the InputBuffer (0.12 s, window):"
+			+ " input_buffer/jump reaches down as far as the body falls in the time left, green"
+			+ " when the ground is within it — then the jump comes on landing. Letting go of"
+			+ " Space early makes a lower jump (Jumping's tap_height_share)."
+		),
+	},
 ]
-const HELP := """[b]Tutorial 08 — parkour moves[/b]   1–4: go to a station   V: first/third person
+const HELP := """[b]Tutorial 08 — parkour moves[/b]   1–5: go to a station   V: first/third person
 WASD move · Shift run · Space jump · C crouch · X slide · Q roll · mouse (click) look
 Rays: [color=#4dff66]green[/color] = did what was intended, [color=#ff4d4d]red[/color] = did not"""
 
@@ -169,8 +193,10 @@ func spawn_point(index: int) -> Vector3:
 			return Vector3(ROLL_X, TOWER_HEIGHT, 0.9)
 		2:
 			return _section.call(&"spawn_point", "SlideBar") as Vector3
-		_:
+		3:
 			return _section.call(&"spawn_point", "Vent") as Vector3
+		_:
+			return Vector3(LEDGE_X, LEDGE_HEIGHT, 0.9)
 
 
 ## The on-screen text: keys, the station's press and rule, the state, the last switches and
@@ -191,10 +217,33 @@ func describe() -> String:
 			]
 		)
 	)
+	lines.append(forgiveness_text())
 	lines.append("Casts this frame: " + summarize(_player.get_last_frame_casts()))
 	if not decision_casts.is_empty():
 		lines.append("Deciding frame: " + summarize(decision_casts))
 	return "\n".join(lines)
+
+
+## The jump's two windows now: the coyote window (frames since the feet left the ground, of
+## how many) and a waiting jump press (its age, of the buffer's window).
+func forgiveness_text() -> String:
+	var jump := StateMachine.get_ability(_player, ParkourJump) as ParkourJump
+	var buffer := StateMachine.get_ability(_player, ParkourInputBuffer) as ParkourInputBuffer
+	var ticks := Engine.physics_ticks_per_second
+	var coyote := "-"
+	if jump != null and jump.is_acting():
+		var late := jump.coyote_frames()
+		if late >= 0:
+			coyote = (
+				"[color=#4dff66]open %d/%d frames[/color]" % [late, int(jump.coyote_time * ticks)]
+			)
+	var waiting := "-"
+	if buffer != null and buffer.is_buffered(UltraInputActions.JUMP):
+		waiting = (
+			"[color=#4dff66]jump %d/%d frames[/color]"
+			% [buffer.age_frames(UltraInputActions.JUMP), int(buffer.window * ticks)]
+		)
+	return "Coyote: %s   Buffered: %s" % [coyote, waiting]
 
 
 ## [param records] by group: [code]vault/left_hand 2/5[/code] (succeeded / made), coloured
@@ -263,12 +312,12 @@ func _on_state_switched(entity: Node, switch: UltraStateSwitch) -> void:
 
 
 ## The vault lane (a waist-high deep box, then a thin wall) and the roll tower: a small copy of
-## [ParkourLine], side by side.
+## [ParkourLine], side by side; the forgiveness station's 1.5 m ledge beside them.
 func _build_vault_and_roll() -> void:
 	var geometry := Node3D.new()
 	geometry.name = "Geometry"
 	add_child(geometry)
-	CourseGeometry.flat_floor(geometry, Vector2(34.0, 36.0), 0.0, Vector2(7.0, -6.0))
+	CourseGeometry.flat_floor(geometry, Vector2(40.0, 36.0), 0.0, Vector2(4.0, -6.0))
 	CourseGeometry.box(
 		geometry,
 		Vector3(3.0, 1.0, 1.5),
@@ -290,6 +339,13 @@ func _build_vault_and_roll() -> void:
 		Color(0.45, 0.47, 0.55),
 		"RollTower"
 	)
+	CourseGeometry.box(
+		geometry,
+		Vector3(3.0, LEDGE_HEIGHT, 3.0),
+		Transform3D(Basis.IDENTITY, Vector3(LEDGE_X, LEDGE_HEIGHT * 0.5, 0.0)),
+		Color(0.5, 0.45, 0.55),
+		"ForgivenessLedge"
+	)
 
 
 func _add_signs() -> void:
@@ -310,32 +366,61 @@ func _add_signs() -> void:
 
 
 ## The scripted input [code]make shots[/code] runs: each station in turn, a picture of each move
-## with its casts. Steps of [code]tools/tour.gd[/code].
+## with its casts, the forgiveness station's two windows last
+## ([method forgiveness_steps]). Steps of [code]tools/tour.gd[/code].
 func tour_steps() -> Array[Dictionary]:
-	return [
+	return (
+		[
+			{"wait": 20},
+			{"hold": ["move_forward"], "frames": 97},
+			{"hold": ["move_forward", "jump"], "frames": 1},
+			{"hold": ["move_forward", "jump"], "frames": 14},
+			{"shot": "vault", "picture": "res://tutorials/08_parkour/images/vault.jpg"},
+			{"hold": ["move_forward", "jump"], "frames": 14},
+			{"hold": ["move_forward"], "frames": 26},
+			{"hold": ["parkour_station_2"], "frames": 1},
+			{"wait": 20},
+			{"hold": ["move_forward"], "frames": 92},
+			{"wait": 58},
+			{"hold": ["roll"], "frames": 1},
+			{"wait": 10},
+			{"shot": "roll", "picture": "res://tutorials/08_parkour/images/roll.jpg"},
+			{"wait": 60},
+			{"hold": ["parkour_station_3"], "frames": 1},
+			{"wait": 20},
+			{"hold": ["move_forward", "run"], "frames": 70},
+			{"hold": ["move_forward", "run", "slide"], "frames": 1},
+			{"hold": ["move_forward", "run"], "frames": 20},
+			{"shot": "slide", "picture": "res://tutorials/08_parkour/images/slide.jpg"},
+			{"wait": 60},
+			{"hold": ["parkour_station_4"], "frames": 1},
+			{"wait": 20},
+			{"hold": ["crouch", "move_forward"], "frames": 150},
+			{"shot": "crawl", "picture": "res://tutorials/08_parkour/images/crawl.jpg"},
+		]
+		+ forgiveness_steps(true)
+	)
+
+
+## The forgiveness station's run (steps of [code]tools/tour.gd[/code]): walk off the ledge, the
+## coyote window drawn two frames into the fall, a jump pressed five frames late (coyote time),
+## then one pressed five frames before landing (drawn while it waits) that jumps on landing. With
+## [param pictures], a picture of each window.
+static func forgiveness_steps(pictures: bool = false) -> Array[Dictionary]:
+	const IMAGES := "res://tutorials/08_parkour/images/"
+	var steps: Array[Dictionary] = [
+		{"hold": ["parkour_station_5"], "frames": 1},
 		{"wait": 20},
-		{"hold": ["move_forward"], "frames": 97},
-		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"hold": ["move_forward"], "frames": 14},
-		{"shot": "vault", "picture": "res://tutorials/08_parkour/images/vault.jpg"},
-		{"hold": ["move_forward"], "frames": 40},
-		{"hold": ["parkour_station_2"], "frames": 1},
-		{"wait": 20},
-		{"hold": ["move_forward"], "frames": 92},
-		{"wait": 58},
-		{"hold": ["roll"], "frames": 1},
-		{"wait": 10},
-		{"shot": "roll", "picture": "res://tutorials/08_parkour/images/roll.jpg"},
-		{"wait": 60},
-		{"hold": ["parkour_station_3"], "frames": 1},
-		{"wait": 20},
-		{"hold": ["move_forward", "run"], "frames": 70},
-		{"hold": ["move_forward", "run", "slide"], "frames": 1},
-		{"hold": ["move_forward", "run"], "frames": 20},
-		{"shot": "slide", "picture": "res://tutorials/08_parkour/images/slide.jpg"},
-		{"wait": 60},
-		{"hold": ["parkour_station_4"], "frames": 1},
-		{"wait": 20},
-		{"hold": ["crouch", "move_forward"], "frames": 150},
-		{"shot": "crawl", "picture": "res://tutorials/08_parkour/images/crawl.jpg"},
+		{"hold": ["move_forward"], "frames": 94},
+		{"shot": "coyote", "picture": IMAGES + "coyote.jpg"},
+		{"hold": ["move_forward"], "frames": 2},
+		{"hold": ["move_forward", "jump"], "frames": 29},
+		{"hold": ["move_forward"], "frames": 37},
+		{"hold": ["move_forward", "jump"], "frames": 3},
+		{"shot": "buffer", "picture": IMAGES + "buffer.jpg"},
+		{"hold": ["move_forward", "jump"], "frames": 28},
+		{"hold": ["move_forward"], "frames": 20},
 	]
+	if not pictures:
+		return steps.filter(func(step: Dictionary) -> bool: return not step.has("shot"))
+	return steps

@@ -45,12 +45,13 @@ func tour_steps() -> Array[Dictionary]:
 		{"call": "draw_casts_on"},
 		{"hold": ["move_forward"], "frames": 14},
 		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"hold": ["move_forward"], "frames": 9},
+		{"hold": ["move_forward", "jump"], "frames": 9},
 		{
 			"shot": "refused_live",
 			"picture": "res://tutorials/09_replay_and_debugging/images/refused_live.jpg"
 		},
-		{"hold": ["move_forward"], "frames": 40},
+		{"hold": ["move_forward", "jump"], "frames": 19},
+		{"hold": ["move_forward"], "frames": 21},
 		{"call": "save_replay"},
 		{"call": "open_replay_at_the_jump"},
 		{"wait": 2},

@@ -405,7 +405,7 @@ static func _catch_steps(picture: String = "") -> Array[Dictionary]:
 	var steps: Array[Dictionary] = [
 		{"hold": ["move_forward"], "frames": 85},
 		{"hold": ["move_forward", "jump"], "frames": 1},
-		{"hold": ["move_forward"], "frames": 6},
+		{"hold": ["move_forward", "jump"], "frames": 6},
 	]
 	if not picture.is_empty():
 		steps.append({"shot": "catch", "picture": picture})
