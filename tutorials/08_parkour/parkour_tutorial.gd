@@ -369,37 +369,36 @@ func _add_signs() -> void:
 ## with its casts, the forgiveness station's two windows last
 ## ([method forgiveness_steps]). Steps of [code]tools/tour.gd[/code].
 func tour_steps() -> Array[Dictionary]:
-	return (
-		[
-			{"wait": 20},
-			{"hold": ["move_forward"], "frames": 97},
-			{"hold": ["move_forward", "jump"], "frames": 1},
-			{"hold": ["move_forward", "jump"], "frames": 14},
-			{"shot": "vault", "picture": "res://tutorials/08_parkour/images/vault.jpg"},
-			{"hold": ["move_forward", "jump"], "frames": 14},
-			{"hold": ["move_forward"], "frames": 26},
-			{"hold": ["parkour_station_2"], "frames": 1},
-			{"wait": 20},
-			{"hold": ["move_forward"], "frames": 92},
-			{"wait": 58},
-			{"hold": ["roll"], "frames": 1},
-			{"wait": 10},
-			{"shot": "roll", "picture": "res://tutorials/08_parkour/images/roll.jpg"},
-			{"wait": 60},
-			{"hold": ["parkour_station_3"], "frames": 1},
-			{"wait": 20},
-			{"hold": ["move_forward", "run"], "frames": 70},
-			{"hold": ["move_forward", "run", "slide"], "frames": 1},
-			{"hold": ["move_forward", "run"], "frames": 20},
-			{"shot": "slide", "picture": "res://tutorials/08_parkour/images/slide.jpg"},
-			{"wait": 60},
-			{"hold": ["parkour_station_4"], "frames": 1},
-			{"wait": 20},
-			{"hold": ["crouch", "move_forward"], "frames": 150},
-			{"shot": "crawl", "picture": "res://tutorials/08_parkour/images/crawl.jpg"},
-		]
-		+ forgiveness_steps(true)
-	)
+	var steps: Array[Dictionary] = [
+		{"wait": 20},
+		{"hold": ["move_forward"], "frames": 97},
+		{"hold": ["move_forward", "jump"], "frames": 1},
+		{"hold": ["move_forward", "jump"], "frames": 14},
+		{"shot": "vault", "picture": "res://tutorials/08_parkour/images/vault.jpg"},
+		{"hold": ["move_forward", "jump"], "frames": 14},
+		{"hold": ["move_forward"], "frames": 26},
+		{"hold": ["parkour_station_2"], "frames": 1},
+		{"wait": 20},
+		{"hold": ["move_forward"], "frames": 92},
+		{"wait": 58},
+		{"hold": ["roll"], "frames": 1},
+		{"wait": 10},
+		{"shot": "roll", "picture": "res://tutorials/08_parkour/images/roll.jpg"},
+		{"wait": 60},
+		{"hold": ["parkour_station_3"], "frames": 1},
+		{"wait": 20},
+		{"hold": ["move_forward", "run"], "frames": 70},
+		{"hold": ["move_forward", "run", "slide"], "frames": 1},
+		{"hold": ["move_forward", "run"], "frames": 20},
+		{"shot": "slide", "picture": "res://tutorials/08_parkour/images/slide.jpg"},
+		{"wait": 60},
+		{"hold": ["parkour_station_4"], "frames": 1},
+		{"wait": 20},
+		{"hold": ["crouch", "move_forward"], "frames": 150},
+		{"shot": "crawl", "picture": "res://tutorials/08_parkour/images/crawl.jpg"},
+	]
+	steps.append_array(forgiveness_steps(true))
+	return steps
 
 
 ## The forgiveness station's run (steps of [code]tools/tour.gd[/code]): walk off the ledge, the
@@ -421,6 +420,10 @@ static func forgiveness_steps(pictures: bool = false) -> Array[Dictionary]:
 		{"hold": ["move_forward", "jump"], "frames": 28},
 		{"hold": ["move_forward"], "frames": 20},
 	]
-	if not pictures:
-		return steps.filter(func(step: Dictionary) -> bool: return not step.has("shot"))
-	return steps
+	if pictures:
+		return steps
+	var moves: Array[Dictionary] = []
+	for step in steps:
+		if not step.has("shot"):
+			moves.append(step)
+	return moves
