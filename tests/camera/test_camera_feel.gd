@@ -154,3 +154,29 @@ func test_roll_of_a_leveled_view_is_zero() -> void:
 	var level_view := UltraCameraFeel.leveled(rolled)
 	assert_almost_eq(UltraCameraFeel.roll_of(level_view), 0.0, 1e-5, "levelled: none")
 	assert_vector3_near(-level_view.z, -rolled.z, 1e-5, "looking the same way")
+
+
+## How far the camera's height above the feet swings while walking, metres (highest − lowest).
+func _walking_bob(bob: float) -> float:
+	level.add_floor(Vector2(20, 80))
+	await spawn(Vector3(0, 0, 30), 10)
+	player.head_bob = bob
+	hold(&"move_forward")
+	await step_physics(60)
+	var heights: Array[float] = []
+	for i in 90:
+		await step_physics(1)
+		heights.append(_camera().global_position.y - player.global_position.y)
+	release_all()
+	return _spread(heights)
+
+
+func test_head_bob_zero_steadies_the_walking_view() -> void:
+	var bobbing := await _walking_bob(1.0)
+	player.free()
+	level.free()
+	level = add_node(LevelBuilder.new()) as LevelBuilder
+	var steady := await _walking_bob(0.0)
+	assert_gt(bobbing, 0.005, "control: the head bone bobs the view (%.4f m)" % bobbing)
+	assert_lt(steady, bobbing * 0.5, "head_bob 0: %.4f m vs %.4f m" % [steady, bobbing])
+	assert_no_engine_errors()
