@@ -53,6 +53,7 @@ func _enter_tree() -> void:
 	)
 	_timeline.live_save_requested.connect(func() -> void: _debugger.broadcast("ultraversal:save"))
 	_timeline.frame_selected.connect(_show_preview)
+	_timeline.compare_frame_selected.connect(_show_ghost)
 	scene_changed.connect(func(_root: Node) -> void: _remove_preview())
 
 
@@ -88,6 +89,12 @@ func _show_preview(frame: UltraReplayFrame) -> void:
 			)
 		root.add_child(_preview)
 	_preview.show_frame(frame)
+
+
+## Poses the second run's ghost in the preview (hides it for [code]null[/code]).
+func _show_ghost(frame: UltraReplayFrame) -> void:
+	if _preview != null and is_instance_valid(_preview):
+		_preview.show_ghost(frame)
 
 
 func _remove_preview() -> void:

@@ -1,7 +1,8 @@
 @tool
 extends Node3D
 ## The scrubbed frame in the editor's 3D viewport: the model posed as recorded and the frame's
-## casts as lines (green: did what was meant, red: did not). It is added to the edited scene
+## casts as lines (green: did what was meant, red: did not), and, comparing two runs, the second
+## run's pose as a translucent ghost ([method show_ghost]). It is added to the edited scene
 ## without an owner, so it is never saved into the scene file.
 
 const UltraFrameDrawer := preload("res://addons/ultraversal/debug_draw/ultra_frame_drawer.gd")
@@ -10,10 +11,15 @@ const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_
 
 ## The model the pose is shown on (a scene with a Skeleton3D).
 var model_scene: PackedScene
+## The second run's ghost colour (alpha: how opaque).
+var ghost_color := Color(0.55, 0.8, 1.0, 0.35)
 
 var _model: Node3D
 var _modifier: UltraReplayPoseModifier
 var _skeleton: Skeleton3D
+var _ghost: Node3D
+var _ghost_modifier: UltraReplayPoseModifier
+var _ghost_skeleton: Skeleton3D
 var _lines: MeshInstance3D
 var _mesh := ImmediateMesh.new()
 var _segments := 0
@@ -35,15 +41,38 @@ func _ready() -> void:
 func show_frame(frame: UltraReplayFrame) -> void:
 	if frame == null:
 		return
-	_ensure_model()
-	if _model != null and _skeleton != null and frame.model_transform.is_finite():
-		var skeleton_in_model := (
-			_model.global_transform.affine_inverse() * _skeleton.global_transform
-		)
-		_model.global_transform = frame.model_transform * skeleton_in_model.affine_inverse()
-	if _modifier != null:
-		_modifier.frame = frame
+	if _model == null:
+		var parts := _make_model()
+		if not parts.is_empty():
+			_model = parts[0]
+			_skeleton = parts[1]
+			_modifier = parts[2]
+	_place(_model, _skeleton, _modifier, frame)
 	_draw_casts(frame)
+
+
+## Shows [param frame] of the second run as a translucent ghost ([code]null[/code] hides it).
+func show_ghost(frame: UltraReplayFrame) -> void:
+	if frame == null or not frame.has_model:
+		if _ghost != null:
+			_ghost.visible = false
+		return
+	if _ghost == null:
+		var parts := _make_model()
+		if parts.is_empty():
+			return
+		_ghost = parts[0]
+		_ghost_skeleton = parts[1]
+		_ghost_modifier = parts[2]
+		_ghost.name = "SecondRunGhost"
+		UltraReplayGhost.tint(_ghost, ghost_color)
+	_ghost.visible = true
+	_place(_ghost, _ghost_skeleton, _ghost_modifier, frame)
+
+
+## Whether the second run's ghost is shown.
+func ghost_shown() -> bool:
+	return _ghost != null and _ghost.visible
 
 
 ## Line segments drawn for the last frame (for tests).
@@ -51,23 +80,36 @@ func segment_count() -> int:
 	return _segments
 
 
-func _ensure_model() -> void:
-	if _model != null or model_scene == null:
-		return
-	_model = model_scene.instantiate() as Node3D
-	if _model == null:
-		return
-	add_child(_model)
-	var skeletons := _model.find_children("*", "Skeleton3D", true, false)
+## A new copy of the model under this node, its modifiers off and a pose modifier added:
+## [code][model, skeleton, modifier][/code], or empty without a model with a skeleton.
+func _make_model() -> Array:
+	if model_scene == null:
+		return []
+	var model := model_scene.instantiate() as Node3D
+	if model == null:
+		return []
+	add_child(model)
+	var skeletons := model.find_children("*", "Skeleton3D", true, false)
 	if skeletons.is_empty():
-		return
+		return [model, null, null]
 	var skeleton := skeletons[0] as Skeleton3D
-	_skeleton = skeleton
 	for child in skeleton.get_children():
 		if child is SkeletonModifier3D:
 			(child as SkeletonModifier3D).active = false
-	_modifier = UltraReplayPoseModifier.new()
-	skeleton.add_child(_modifier)
+	var modifier := UltraReplayPoseModifier.new()
+	skeleton.add_child(modifier)
+	return [model, skeleton, modifier]
+
+
+## Stands [param model] so its skeleton is where [param frame]'s was, posed by [param modifier].
+func _place(
+	model: Node3D, skeleton: Skeleton3D, modifier: UltraReplayPoseModifier, frame: UltraReplayFrame
+) -> void:
+	if model != null and skeleton != null and frame.model_transform.is_finite():
+		var skeleton_in_model := model.global_transform.affine_inverse() * skeleton.global_transform
+		model.global_transform = frame.model_transform * skeleton_in_model.affine_inverse()
+	if modifier != null:
+		modifier.frame = frame
 
 
 func _draw_casts(frame: UltraReplayFrame) -> void:

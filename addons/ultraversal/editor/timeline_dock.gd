@@ -2,20 +2,32 @@
 extends VBoxContainer
 ## The bottom-panel dock: open a replay file or watch the running game live, scrub the timeline,
 ## play, step, and read the selected frame's data.
+##
+## Two runs compare on one timeline: "Compare with…" opens a second file, "Re-run with the
+## current values" re-runs the opened file's input through the real player in a second Godot
+## (RerunClient) and shows the new run as the second. Both state bands show one above the other,
+## with the first divergence marked and a strip of the distance between the bodies; the details
+## list what differs on the selected frame (UltraReplayCompare), and the 3D preview poses the
+## second run as a translucent ghost.
 
 ## Emitted when a frame is selected (the 3D preview follows it).
 signal frame_selected(frame: UltraReplayFrame)
+## Emitted with the second run's frame at the selected frame when comparing
+## ([code]null[/code] when not comparing, or when the second run has no such frame).
+signal compare_frame_selected(frame: UltraReplayFrame)
 ## Emitted when the user asks the running game to pause or resume its recording.
 signal live_recording_toggled(recording: bool)
 ## Emitted when the user asks the running game to save its captured span.
 signal live_save_requested
 
 const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayCompare := preload("res://addons/ultraversal/replay/ultra_replay_compare.gd")
 const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
 const UltraReplayFile := preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
 const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 const TimelineView := preload("timeline_view.gd")
+const RerunClient := preload("rerun_client.gd")
 
 ## The replay shown (a file's, or the frames streamed from the running game).
 var replay: UltraReplay
@@ -25,6 +37,18 @@ var model: UltraTimelineModel
 var current_frame := 0
 ## Whether frames from the running game are shown as they arrive.
 var live := true
+## The file [member replay] was opened from ("" for the live stream): what a re-run re-runs.
+var replay_path := ""
+## The second run compared with [member replay] ([code]null[/code]: not comparing).
+var compare_replay: UltraReplay
+## Where the second run came from (its file's name, shown in the status).
+var compare_name := ""
+## The comparison of [member replay] with [member compare_replay], or [code]null[/code].
+var comparison: UltraReplayCompare
+## The last re-run's answer ([code]null[/code] before the first).
+var last_rerun: RerunClient.Result
+## The runner of "Re-run with the current values".
+var rerun_client := RerunClient.new()
 
 var _view: TimelineView
 var _status: Label
@@ -34,6 +58,11 @@ var _playing := false
 var _file_dialog: FileDialog
 var _live_toggle: CheckButton
 var _recording_toggle: CheckButton
+var _compare_dialog: FileDialog
+var _rerun_button: Button
+var _clear_compare_button: Button
+var _notice := ""
+var _compare_status: Label
 
 
 func _init() -> void:
@@ -60,6 +89,19 @@ func _init() -> void:
 	_recording_toggle.toggled.connect(func(on: bool) -> void: live_recording_toggled.emit(on))
 	bar.add_child(_recording_toggle)
 	_add_button(bar, "Save game's span", func() -> void: live_save_requested.emit())
+	var compare_bar := HBoxContainer.new()
+	add_child(compare_bar)
+	_add_button(compare_bar, "Compare with…", _open_compare_dialog)
+	_rerun_button = _add_button(
+		compare_bar, "Re-run with the current values", func() -> void: rerun()
+	)
+	_clear_compare_button = _add_button(compare_bar, "✕ Second run", clear_comparison)
+	_clear_compare_button.disabled = true
+	_compare_status = Label.new()
+	_compare_status.size_flags_horizontal = Control.SIZE_EXPAND_FILL
+	_compare_status.clip_text = true
+	compare_bar.add_child(_compare_status)
+	rerun_client.finished.connect(_on_rerun_finished)
 	var split := HSplitContainer.new()
 	split.size_flags_vertical = Control.SIZE_EXPAND_FILL
 	add_child(split)
@@ -77,11 +119,13 @@ func _init() -> void:
 	_refresh_status()
 
 
-## Shows [param shown] (a loaded file's replay).
+## Shows [param shown] (a loaded file's replay); a second run shown is compared with it anew.
 func show_replay(shown: UltraReplay) -> void:
 	replay = shown
 	model = UltraTimelineModel.from_replay(shown)
 	_view.model = model
+	if compare_replay != null:
+		_compare()
 	select_frame(0)
 
 
@@ -93,8 +137,72 @@ func open_file(path: String) -> String:
 		return result.error
 	live = false
 	_live_toggle.button_pressed = false
+	replay_path = path
+	_notice = ""
 	show_replay(result.replay)
 	return ""
+
+
+## Opens the replay file at [param path] as the second run, compared with the one shown;
+## returns the error message ("" on success; on failure the shown runs stay).
+func compare_file(path: String) -> String:
+	var result := UltraReplayFile.load_file(path)
+	if result.replay == null:
+		_notice = "second run refused: %s" % result.error
+		_refresh_status()
+		return result.error
+	show_comparison(result.replay, path.get_file())
+	return ""
+
+
+## Shows [param second] as the second run (named [param label]), compared with the one shown.
+func show_comparison(second: UltraReplay, label: String = "second run") -> void:
+	compare_replay = second
+	compare_name = label
+	_notice = ""
+	_compare()
+	select_frame(current_frame)
+
+
+## Stops comparing: the second run goes.
+func clear_comparison() -> void:
+	compare_replay = null
+	compare_name = ""
+	comparison = null
+	_view.comparison = null
+	_view.compare_model = null
+	_clear_compare_button.disabled = true
+	select_frame(current_frame)
+
+
+## "Re-run with the current values": saves the edited scenes and resources (in the editor),
+## then re-runs the opened file in a second Godot; its new replay becomes the second run when it
+## is done. Returns "" when started, else why not (also shown in the status).
+func rerun() -> String:
+	if Engine.is_editor_hint() and is_inside_tree():
+		EditorInterface.save_all_scenes()
+	var problem := rerun_client.start(
+		"" if replay_path.is_empty() else ProjectSettings.globalize_path(replay_path)
+	)
+	if not problem.is_empty():
+		_notice = "Re-run unavailable: %s" % problem
+	else:
+		_notice = "Re-running %s…" % replay_path.get_file()
+		_rerun_button.disabled = true
+	_refresh_status()
+	return problem
+
+
+## Takes a re-run's answer: its new replay becomes the second run, or the refusal is shown.
+func take_rerun_result(result: RerunClient.Result) -> void:
+	last_rerun = result
+	_rerun_button.disabled = false
+	if result.ok:
+		var problem := compare_file(result.out_path)
+		_notice = result.summary() if problem.is_empty() else "Re-run's replay refused: " + problem
+	else:
+		_notice = result.summary()
+	_refresh_status()
 
 
 ## Adds a frame streamed from the running game (shown when [member live] is on).
@@ -114,15 +222,39 @@ func add_live_frame(frame: UltraReplayFrame) -> void:
 ## Selects frame [param index] (clamped): the playhead, the status and the details follow.
 func select_frame(index: int) -> void:
 	var count := 0 if replay == null else replay.frame_count()
+	if comparison != null:
+		count = maxi(count, comparison.frame_count)
 	current_frame = clampi(index, 0, maxi(count - 1, 0))
 	_view.current_frame = current_frame
 	var frame: UltraReplayFrame = null
 	if replay != null:
 		frame = replay.get_frame(current_frame)
 	_details.text = describe(frame)
+	if comparison != null:
+		_details.text = describe_differences(comparison, current_frame) + "\n" + _details.text
 	_refresh_status()
 	if frame != null:
 		frame_selected.emit(frame)
+	if compare_replay != null:
+		compare_frame_selected.emit(compare_replay.get_frame(current_frame))
+
+
+## The details' comparison part for [param frame]: the deviation and every difference.
+static func describe_differences(compared: UltraReplayCompare, frame: int) -> String:
+	var lines: PackedStringArray = []
+	var part := (
+		"none" if compared.first_divergence < 0 else "frame %d" % (compared.first_divergence + 1)
+	)
+	lines.append("[b]compared[/b] first divergence %s" % part)
+	var apart := compared.deviation_at(frame)
+	if apart >= 0.0:
+		lines.append("  deviation %.4f m (max %.4f m)" % [apart, compared.max_deviation])
+	var found := compared.differences(frame)
+	if found.is_empty():
+		lines.append("  [i]the same on this frame[/i]")
+	for difference in found:
+		lines.append("  [color=#ff9a6a]%s[/color]" % UltraReplayData.escaped(difference.text()))
+	return "\n".join(lines)
 
 
 ## The details panel's text for [param frame]: every debug entry, values of any type as text.
@@ -182,18 +314,50 @@ func _process(_delta: float) -> void:
 
 
 func _refresh_status() -> void:
-	if replay == null or replay.frame_count() == 0:
-		_status.text = "no replay"
-		return
-	_status.text = (
-		"frame %d / %d   %s / %s"
-		% [
-			current_frame + 1,
-			replay.frame_count(),
-			UltraReplayUI.format_time(current_frame / replay.frame_rate),
-			UltraReplayUI.format_time(replay.duration()),
-		]
+	var text := "no replay"
+	if replay != null and replay.frame_count() > 0:
+		text = (
+			"frame %d / %d   %s / %s"
+			% [
+				current_frame + 1,
+				replay.frame_count(),
+				UltraReplayUI.format_time(current_frame / replay.frame_rate),
+				UltraReplayUI.format_time(replay.duration()),
+			]
+		)
+	_status.text = text
+	var compared := "One run: open a second with Compare with…, or re-run this one."
+	if comparison != null:
+		compared = (
+			"Second run (ghost): %s   first divergence %s   max deviation %.4f m"
+			% [
+				compare_name,
+				(
+					"none"
+					if comparison.first_divergence < 0
+					else "frame %d" % (comparison.first_divergence + 1)
+				),
+				comparison.max_deviation,
+			]
+		)
+	_compare_status.text = compared if _notice.is_empty() else _notice + "   " + compared
+
+
+func _compare() -> void:
+	comparison = UltraReplayCompare.compare(
+		replay if replay != null else UltraReplay.new(), compare_replay
 	)
+	_view.compare_model = UltraTimelineModel.from_replay(compare_replay)
+	_view.comparison = comparison
+	_clear_compare_button.disabled = false
+
+
+func _on_rerun_finished(result: RerunClient.Result) -> void:
+	take_rerun_result(result)
+
+
+func _exit_tree() -> void:
+	rerun_client.stop()
 
 
 func _toggle_play() -> void:
@@ -220,6 +384,20 @@ func _open_dialog() -> void:
 		_file_dialog.file_selected.connect(func(path: String) -> void: open_file(path))
 		add_child(_file_dialog)
 	_file_dialog.popup_centered_ratio(0.6)
+
+
+func _open_compare_dialog() -> void:
+	if _compare_dialog == null:
+		_compare_dialog = EditorFileDialog.new() if Engine.is_editor_hint() else FileDialog.new()
+		_compare_dialog.file_mode = FileDialog.FILE_MODE_OPEN_FILE
+		_compare_dialog.access = FileDialog.ACCESS_FILESYSTEM
+		_compare_dialog.title = "Compare with…"
+		_compare_dialog.filters = PackedStringArray(
+			["*.%s ; Ultraversal replays" % UltraReplayFile.EXTENSION]
+		)
+		_compare_dialog.file_selected.connect(func(path: String) -> void: compare_file(path))
+		add_child(_compare_dialog)
+	_compare_dialog.popup_centered_ratio(0.6)
 
 
 func _add_button(bar: HBoxContainer, text: String, pressed: Callable) -> Button:
