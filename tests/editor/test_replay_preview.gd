@@ -56,3 +56,35 @@ func test_a_frame_without_casts_clears_the_lines() -> void:
 	assert_eq(preview.segment_count(), 2)
 	preview.show_frame(UltraReplayFrame.new())
 	assert_eq(preview.segment_count(), 0)
+
+
+func test_the_second_run_shows_as_a_translucent_ghost_beside_the_first() -> void:
+	var preview := ReplayPreview.new()
+	preview.model_scene = MANNEQUIN
+	add_node(preview)
+	var probe := MANNEQUIN.instantiate() as UltraPlayerModel
+	var bones := probe.skeleton.get_bone_count()
+	probe.free()
+	preview.show_frame(_frame(bones))
+	assert_false(preview.ghost_shown(), "no second run: no ghost")
+	var second := _frame(bones)
+	second.model_transform.origin = Vector3(4, 1, -3)
+	preview.show_ghost(second)
+	assert_true(preview.ghost_shown())
+	var ghost := preview.get_node("SecondRunGhost") as Node3D
+	var skeleton := ghost.find_children("*", "Skeleton3D", true, false)[0] as Skeleton3D
+	assert_vector3_near(skeleton.global_position, Vector3(4, 1, -3), 1e-5)
+	var meshes := ghost.find_children("*", "GeometryInstance3D", true, false)
+	assert_gt(meshes.size(), 0)
+	for mesh: Node in meshes:
+		var material := (mesh as GeometryInstance3D).material_override as StandardMaterial3D
+		assert_not_null(material, "%s is tinted" % mesh.name)
+		assert_eq(material.transparency, BaseMaterial3D.TRANSPARENCY_ALPHA)
+		assert_lt(material.albedo_color.a, 1.0)
+	var first := preview.get_child(1) as Node3D
+	var first_meshes := first.find_children("*", "GeometryInstance3D", true, false)
+	var tinted := (meshes[0] as GeometryInstance3D).material_override
+	for mesh: Node in first_meshes:
+		assert_ne((mesh as GeometryInstance3D).material_override, tinted, "the first is not tinted")
+	preview.show_ghost(null)
+	assert_false(preview.ghost_shown(), "hidden when the second run has no such frame")

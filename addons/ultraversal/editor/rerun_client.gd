@@ -56,6 +56,8 @@ class Result:
 
 ## Whether a re-run is running.
 var running := false
+## The script the second Godot runs (a project may put its own re-run there).
+var script_path := SCRIPT
 
 var _thread: Thread
 
@@ -97,8 +99,10 @@ static func parse(output: String, exit_code: int) -> Result:
 
 
 ## The second Godot's arguments for re-running [param replay_path] in the project at
-## [param project_dir] (both absolute).
-static func arguments(project_dir: String, replay_path: String) -> PackedStringArray:
+## [param project_dir] (both absolute) with [param script].
+static func arguments(
+	project_dir: String, replay_path: String, script: String = SCRIPT
+) -> PackedStringArray:
 	return PackedStringArray(
 		[
 			"--headless",
@@ -107,7 +111,7 @@ static func arguments(project_dir: String, replay_path: String) -> PackedStringA
 			"--path",
 			project_dir,
 			"-s",
-			SCRIPT,
+			script,
 			"--",
 			replay_path,
 		]
@@ -131,11 +135,11 @@ static func unavailable_reason(replay_path: String, script: String = SCRIPT) -> 
 func start(replay_path: String) -> String:
 	if running:
 		return "a re-run is already running"
-	var reason := unavailable_reason(replay_path)
+	var reason := unavailable_reason(replay_path, script_path)
 	if not reason.is_empty():
 		return reason
 	var executable := OS.get_executable_path()
-	var args := arguments(ProjectSettings.globalize_path("res://"), replay_path)
+	var args := arguments(ProjectSettings.globalize_path("res://"), replay_path, script_path)
 	running = true
 	_thread = Thread.new()
 	_thread.start(_run.bind(executable, args))
