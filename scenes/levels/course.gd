@@ -12,6 +12,13 @@ extends Node3D
 ## ([constant RESTART_RUN]) puts the player back on the start. A fall below the
 ## [member kill_plane] puts the player back on the spawn or, once on the line, on its start, and
 ## a run in progress starts over (a fall never counts as a finish).
+## [br][br]The best run is kept ([member best_run_path], a replay of the model only, BestRun) and
+## the next attempt races its ghost: a translucent mannequin ([UltraReplayGhost]) posed as the
+## best run was at the same run time; [code]G[/code] ([constant TOGGLE_GHOST]) shows or hides
+## it. At each checkpoint along the line (the Area3D children of [member checkpoint_root]) the
+## HUD shows the split against the best run: ahead or behind. A faster finish replaces the best
+## run. A missing or damaged best-run file gives no ghost and a warning
+## ([member best_run_warning]), never an error.
 ## [br][method tour_steps] is the scripted input that `make play` runs on a machine without a
 ## display (and the course test plays for a minute): a drop, a run, a skid, a crouch, a jump, a
 ## turn and a walk into a wall, then the parkour line ([method parkour_run_steps]), with README
@@ -19,6 +26,12 @@ extends Node3D
 
 ## Emitted when the player enters the finish trigger during a run; [param seconds] of run time.
 signal run_finished(seconds: float)
+## Emitted when the player passes checkpoint [param index] during a run, at [param seconds] of
+## run time; [param split] is that minus the best run's time there (negative: ahead; NAN
+## without a best run).
+signal checkpoint_passed(index: int, seconds: float, split: float)
+## Emitted when a finished run became the best run (and was saved).
+signal best_run_replaced(seconds: float)
 
 ## Where a run is: not on the line, waiting on the start, timed, done.
 enum RunPhase { IDLE, READY, RUNNING, FINISHED }
@@ -29,6 +42,12 @@ const RUN_START := "RunStart"
 const RESTART_RUN := &"restart_run"
 ## The climbing section's script (its shaft's scripted climb is the run's last part).
 const CLIMBING := preload("res://scenes/levels/parkour_climbing.gd")
+## The action that shows or hides the best run's ghost (registered by the course: G).
+const TOGGLE_GHOST := &"toggle_ghost"
+## The best run's file and what it holds.
+const BestRun := preload("res://scenes/levels/best_run.gd")
+const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 
 ## The course's spawn point the player starts at (see the course's Spawns node), or
 ## [constant RUN_START].
@@ -52,15 +71,41 @@ const CLIMBING := preload("res://scenes/levels/parkour_climbing.gd")
 ## The slide-and-crawl section (the course adds a kerb at the end of its ice run-out).
 @export var slide_section: Node3D
 
+@export_group("Best run and ghost")
+## Where the best run is kept between sessions (a replay file; see BestRun). Empty: the best run
+## is kept for this session only (no file read or written; the tests and the tour do this).
+@export var best_run_path := "user://ultraversal_best_run.uvreplay"
+## The model the best run's ghost wears (none: no ghost, the splits still show).
+@export var ghost_model: PackedScene
+## Whether the ghost shows (the [constant TOGGLE_GHOST] key flips it).
+@export var ghost_enabled := true
+## The checkpoints along the line: its Area3D children, in the order a run passes them.
+@export var checkpoint_root: Node3D
+## The HUD label that shows the split at the last checkpoint.
+@export var split_label: Label
+
 ## The run's time so far (or its final time once finished), seconds of physics time.
 var run_time := 0.0
 ## Where the run is.
 var run_phase := RunPhase.IDLE
+## The best run so far ([code]null[/code] before the first finish).
+var best_run: BestRun
+## Why there is no best run ("" when there is one): a missing or damaged file.
+var best_run_warning := ""
+## The best run's ghost ([code]null[/code] without [member ghost_model]).
+var ghost: UltraReplayGhost
+## The run timer's time at each checkpoint of the run in progress (NAN: not passed yet).
+var splits := PackedFloat64Array()
+
+# The run in progress, model-only (what becomes the best run), and the recorder it comes from.
+var _run: BestRun
+var _recorder: UltraReplayRecorder
+var _checkpoints: Array[Area3D] = []
 
 
 func _ready() -> void:
 	UltraInputActions.ensure_registered()
-	UltraInputActions.ensure_key_actions({RESTART_RUN: KEY_R})
+	UltraInputActions.ensure_key_actions({RESTART_RUN: KEY_R, TOGGLE_GHOST: KEY_G})
 	if slide_section != null:
 		# A slide off the ice ramp is far too fast to stop on the flat: a kerb ends it (a ledge
 		# ends a slide in Crouching).
@@ -73,8 +118,10 @@ func _ready() -> void:
 		finish_area.body_entered.connect(_on_finish_entered)
 	if kill_plane != null:
 		kill_plane.respawned.connect(_on_respawned)
+	_set_up_checkpoints()
 	if player == null:
 		return
+	_set_up_ghost()
 	if start_spawn == RUN_START:
 		place_on_run_start()
 	elif course != null and course.has_method(&"spawn_point"):
@@ -87,13 +134,16 @@ func _ready() -> void:
 func _physics_process(delta: float) -> void:
 	if player == null:
 		return
+	if Input.is_action_just_pressed(TOGGLE_GHOST):
+		toggle_ghost()
 	if Input.is_action_just_pressed(RESTART_RUN):
 		place_on_run_start()
 	elif run_phase == RunPhase.READY and player.movement.length() > 0.0:
-		run_phase = RunPhase.RUNNING
+		_begin_run()
 	if run_phase == RunPhase.RUNNING:
 		run_time += delta
 		_show_time()
+	_show_ghost()
 
 
 ## Puts the player still on the start marker, looking along the line, and resets the timer.
@@ -109,9 +159,37 @@ func place_on_run_start() -> void:
 	player.body_y_rotation = yaw
 	if kill_plane != null:
 		kill_plane.set_checkpoint(run_start)
-	run_time = 0.0
-	run_phase = RunPhase.READY
-	_show_time()
+	_ready_run()
+
+
+## Races without a best-run file from now on: forgets the best run (the next finish becomes it)
+## and keeps it for this session only (the tour calls it, so its pictures never depend on a
+## file left by an earlier session).
+func race_this_session_only() -> void:
+	best_run_path = ""
+	load_best_run()
+
+
+## Shows or hides the best run's ghost ([constant TOGGLE_GHOST]).
+func toggle_ghost() -> void:
+	ghost_enabled = not ghost_enabled
+	_show_ghost()
+
+
+## Reads the best run from [member best_run_path] (the ghost then races it); false, with
+## [member best_run_warning] and a warning, when it is missing or damaged (no ghost then), and
+## false without a warning when the path is empty.
+func load_best_run() -> bool:
+	var problem: Array[String] = []
+	best_run = null if best_run_path.is_empty() else BestRun.read(best_run_path, problem)
+	best_run_warning = "" if problem.is_empty() else problem[0]
+	if not best_run_warning.is_empty():
+		push_warning("[ultraversal] course: %s; no ghost to race" % best_run_warning)
+	if ghost != null:
+		ghost.replay = null if best_run == null else best_run.replay
+		ghost.start_time = 0.0 if best_run == null else best_run.start_time
+	_show_ghost()
+	return best_run != null
 
 
 ## The run time as the HUD shows it, e.g. [code]"Run 0:23.4"[/code].
@@ -253,6 +331,129 @@ func climbing_run_steps() -> Array[Dictionary]:
 	return steps
 
 
+func _set_up_checkpoints() -> void:
+	_checkpoints.clear()
+	if checkpoint_root == null:
+		return
+	for child in checkpoint_root.get_children():
+		var area := child as Area3D
+		if area != null:
+			area.body_entered.connect(_on_checkpoint_entered.bind(_checkpoints.size()))
+			_checkpoints.append(area)
+
+
+func _set_up_ghost() -> void:
+	for child in player.find_children("*", "UltraReplayRecorder", true, false):
+		var recorder := child as UltraReplayRecorder
+		if recorder.entity == player:
+			_recorder = recorder
+			recorder.frame_recorded.connect(_on_frame_recorded)
+			break
+	if ghost_model != null:
+		ghost = UltraReplayGhost.new()
+		ghost.name = "BestRunGhost"
+		ghost.model_scene = ghost_model
+		add_child(ghost)
+	load_best_run()
+
+
+func _ready_run() -> void:
+	run_time = 0.0
+	run_phase = RunPhase.READY
+	_run = null
+	splits = PackedFloat64Array()
+	if split_label != null:
+		split_label.text = ""
+	_show_time()
+
+
+func _begin_run() -> void:
+	run_phase = RunPhase.RUNNING
+	_run = BestRun.new()
+	if _recorder != null:
+		_run.replay.frame_rate = _recorder.replay.frame_rate
+		_run.replay.bone_names = _recorder.replay.bone_names
+	splits = PackedFloat64Array()
+	splits.resize(_checkpoints.size())
+	splits.fill(NAN)
+
+
+## Poses the ghost at the run time (at the start while waiting there), or hides it.
+func _show_ghost() -> void:
+	if ghost == null:
+		return
+	var racing := run_phase == RunPhase.READY or run_phase == RunPhase.RUNNING
+	ghost.visible = ghost_enabled and best_run != null and racing
+	ghost.show_time(run_time)
+
+
+func _finish_run() -> void:
+	run_phase = RunPhase.FINISHED
+	_show_time()
+	var previous := INF if best_run == null else best_run.time
+	if (
+		_run != null
+		and _run.replay.frame_count() > 0
+		and (best_run == null or best_run.beaten_by(run_time))
+	):
+		_run.time = run_time
+		_run.splits = splits
+		var error := OK if best_run_path.is_empty() else _run.save(best_run_path)
+		if error != OK:
+			push_warning(
+				(
+					"[ultraversal] course: the best run was not saved to %s: %s"
+					% [best_run_path, error_string(error)]
+				)
+			)
+		best_run = _run
+		best_run_warning = ""
+		if ghost != null:
+			ghost.replay = best_run.replay
+			ghost.start_time = best_run.start_time
+		best_run_replaced.emit(run_time)
+	if split_label != null:
+		split_label.text = (
+			"Finish %s" % BestRun.split_text(run_time - previous)
+			if is_finite(previous)
+			else "First finish: your ghost is set"
+		)
+		if best_run == _run:
+			split_label.text += "  ★ best"
+	_run = null
+	_show_ghost()
+	run_finished.emit(run_time)
+
+
+func _on_frame_recorded(frame: UltraReplayFrame) -> void:
+	if run_phase != RunPhase.RUNNING or _run == null:
+		return
+	if _run.replay.frame_count() == 0:
+		_run.start_time = run_time
+	_run.replay.push_frame(BestRun.model_frame(frame))
+
+
+func _on_checkpoint_entered(body: Node3D, index: int) -> void:
+	if body != player or run_phase != RunPhase.RUNNING or index >= splits.size():
+		return
+	if not is_nan(splits[index]):
+		return
+	splits[index] = run_time
+	var split := NAN if best_run == null else best_run.split_at(index, run_time)
+	if split_label != null:
+		var text := BestRun.split_text(split)
+		split_label.text = (
+			"Checkpoint %d  %s"
+			% [index + 1, text if not text.is_empty() else format_run_time(run_time)]
+		)
+		split_label.modulate = (
+			Color(0.5, 1.0, 0.55)
+			if split < 0.0
+			else Color(1.0, 0.55, 0.5) if split > 0.0 else Color.WHITE
+		)
+	checkpoint_passed.emit(index, run_time, split)
+
+
 func _show_time() -> void:
 	if run_label != null:
 		run_label.text = (
@@ -264,25 +465,19 @@ func _on_start_entered(body: Node3D) -> void:
 	if body == player and kill_plane != null:
 		kill_plane.set_checkpoint(run_start)
 	if body == player and run_phase != RunPhase.READY and run_phase != RunPhase.RUNNING:
-		run_time = 0.0
-		run_phase = RunPhase.READY
-		_show_time()
+		_ready_run()
 
 
 func _on_start_exited(body: Node3D) -> void:
 	if body == player and run_phase == RunPhase.READY:
-		run_phase = RunPhase.RUNNING
+		_begin_run()
 
 
 func _on_finish_entered(body: Node3D) -> void:
 	if body == player and run_phase == RunPhase.RUNNING:
-		run_phase = RunPhase.FINISHED
-		_show_time()
-		run_finished.emit(run_time)
+		_finish_run()
 
 
 func _on_respawned(body: Node3D, _fell_at: Vector3) -> void:
 	if body == player and run_phase == RunPhase.RUNNING:
-		run_time = 0.0
-		run_phase = RunPhase.READY
-		_show_time()
+		_ready_run()
