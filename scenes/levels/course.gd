@@ -21,7 +21,8 @@ extends Node3D
 ## ([member best_run_warning]), never an error.
 ## [br][method tour_steps] is the scripted input that `make play` runs on a machine without a
 ## display (and the course test plays for a minute): a drop, a run, a skid, a crouch, a jump, a
-## turn and a walk into a wall, then the parkour line ([method parkour_run_steps]), with README
+## turn and a walk into a wall, then the parkour line ([method parkour_run_steps]) and the start
+## of a second attempt racing the first one's ghost ([method ghost_race_steps]), with README
 ## pictures.
 
 ## Emitted when the player enters the finish trigger during a run; [param seconds] of run time.
@@ -203,7 +204,9 @@ static func format_run_time(seconds: float) -> String:
 func tour_steps() -> Array[Dictionary]:
 	const IMAGES := "res://scenes/levels/images/"
 	var steps: Array[Dictionary] = [
-		{"wait": 30},
+		# The pictures never depend on a best run left by an earlier session.
+		{"call": "race_this_session_only"},
+		{"wait": 29},
 		{"hold": ["toggle_view"], "frames": 1},
 		{"wait": 20},
 		{"shot": "standing", "picture": IMAGES + "standing.jpg"},
@@ -230,7 +233,28 @@ func tour_steps() -> Array[Dictionary]:
 		{"hold": [String(RESTART_RUN)], "frames": 1},
 	]
 	steps.append_array(parkour_run_steps())
+	steps.append_array(ghost_race_steps())
 	return steps
+
+
+## A second attempt at the line, racing the first one's ghost (steps of
+## [code]tools/tour.gd[/code]): back on the start, the same drop and roll, then half a second
+## lost before the box, so the ghost vaults ahead.
+func ghost_race_steps() -> Array[Dictionary]:
+	const IMAGES := "res://scenes/levels/images/"
+	return [
+		{"wait": 30},
+		{"hold": [String(RESTART_RUN)], "frames": 1},
+		{"wait": 20},
+		{"hold": ["move_forward"], "frames": 92},
+		{"wait": 58},
+		{"hold": ["roll"], "frames": 1},
+		{"wait": 72},
+		{"wait": 30},
+		{"hold": ["move_forward"], "frames": 28},
+		{"shot": "ghost", "picture": IMAGES + "ghost.jpg"},
+		{"hold": ["move_forward"], "frames": 22},
+	]
 
 
 ## The scripted run of the parkour line from the start marker to the finish (steps of

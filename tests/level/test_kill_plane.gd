@@ -17,6 +17,7 @@ func before_each() -> void:
 
 func test_walking_off_the_course_edge_puts_the_player_back_on_its_spawn() -> void:
 	var course := (load(COURSE) as PackedScene).instantiate() as Node3D
+	course.set(&"best_run_path", "")  # no best-run file read or written by a test
 	player = course.get_node("Player") as ParkourPlayer
 	add_node(course)
 	var plane := course.get(&"kill_plane") as UltraKillPlane
@@ -58,6 +59,7 @@ func test_walking_off_the_course_edge_puts_the_player_back_on_its_spawn() -> voi
 
 func test_a_fall_during_a_run_starts_the_run_over_and_never_finishes_it() -> void:
 	var course := (load(COURSE) as PackedScene).instantiate() as Node3D
+	course.set(&"best_run_path", "")  # no best-run file read or written by a test
 	course.set(&"start_spawn", "RunStart")
 	player = course.get_node("Player") as ParkourPlayer
 	add_node(course)

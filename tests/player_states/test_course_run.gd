@@ -24,6 +24,7 @@ func before_each() -> void:
 func test_the_scripted_run_reaches_the_finish_in_time_through_every_move() -> void:
 	var course := (load(COURSE) as PackedScene).instantiate() as Node3D
 	course.set(&"start_spawn", "RunStart")
+	course.set(&"best_run_path", "")  # no best-run file read or written by a test
 	player = course.get_node("Player") as ParkourPlayer
 	course.connect(&"run_finished", _on_run_finished)
 	add_node(course)

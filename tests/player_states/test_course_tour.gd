@@ -42,6 +42,7 @@ func _course(spawn: String) -> Node3D:
 	var packed := load(COURSE) as PackedScene
 	var course := packed.instantiate() as Node3D
 	course.set(&"start_spawn", spawn)
+	course.set(&"best_run_path", "")  # no best-run file read or written by a test
 	player = course.get_node("Player") as ParkourPlayer
 	player.player_model.skeleton.skeleton_updated.connect(_check_bones)
 	add_node(course)

@@ -210,6 +210,7 @@ func _ready() -> void:
 	_logger = ErrorCounter.new()
 	OS.add_logger(_logger)
 	course = (load(COURSE) as PackedScene).instantiate() as Node3D
+	course.set(&"best_run_path", "")  # no best-run file read or written by the soak
 	player = course.get_node("Player") as ParkourPlayer
 	kill_plane = course.get(&"kill_plane") as UltraKillPlane
 	add_child(course)

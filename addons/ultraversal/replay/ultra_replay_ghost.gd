@@ -8,8 +8,8 @@ extends Node3D
 ## It builds an [UltraReplayPlayer] holding a copy of [member model_scene] and an
 ## [UltraReplayPlayback] on it (the replay's own playback, never playing by itself), and
 ## [method show_time] seeks that playback to the frame recorded at the clock's time. No body,
-## no collision, no states: the model only, its procedural animators off, every mesh drawn
-## translucent in [member color].
+## no collision, no states: the model only, its procedural animators and scripts quiet
+## ([method quiet]), every mesh drawn translucent in [member color].
 ## [codeblock]
 ## var ghost := UltraReplayGhost.new()
 ## ghost.model_scene = preload("res://scenes/mannequin/mannequin.tscn")
@@ -63,6 +63,8 @@ func _ready() -> void:
 		tint(model, color)
 	add_child(player)
 	player.silence_modifiers()
+	if player.skeleton != null:
+		quiet(player)
 	playback = UltraReplayPlayback.new()
 	playback.name = "GhostPlayback"
 	playback.player = player
@@ -94,6 +96,26 @@ func show_time(seconds: float) -> int:
 	if index >= 0:
 		playback.seek(index)
 	return index
+
+
+## Stops everything under [param node] that would animate the model by itself: the scripts'
+## own processing (a player model's animators) and the scripts listening to its skeleton's
+## updates, so posing the ghost costs the pose only.
+static func quiet(node: Node) -> void:
+	var nodes := node.find_children("*", "", true, false)
+	nodes.push_front(node)
+	for found in nodes:
+		if found.get_script() != null and not found is UltraReplayPlayer:
+			found.set_process(false)
+			found.set_physics_process(false)
+		var skeleton := found as Skeleton3D
+		if skeleton != null:
+			for connection: Dictionary in skeleton.skeleton_updated.get_connections():
+				var listener := connection["callable"] as Callable
+				# Scripts' listeners only: the engine's bone attachments carry the meshes.
+				var target := listener.get_object()
+				if target != null and target.get_script() != null:
+					skeleton.skeleton_updated.disconnect(listener)
 
 
 ## Draws every mesh under [param node] translucent in [param tint_color] (one shared material
