@@ -28,6 +28,8 @@ const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_
 const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 const TimelineView := preload("timeline_view.gd")
 const RerunClient := preload("rerun_client.gd")
+## Most differences of a frame listed in the details (the rest are counted).
+const MAX_DIFFERENCES_SHOWN := 12
 
 ## The replay shown (a file's, or the frames streamed from the running game).
 var replay: UltraReplay
@@ -252,8 +254,11 @@ static func describe_differences(compared: UltraReplayCompare, frame: int) -> St
 	var found := compared.differences(frame)
 	if found.is_empty():
 		lines.append("  [i]the same on this frame[/i]")
-	for difference in found:
-		lines.append("  [color=#ff9a6a]%s[/color]" % UltraReplayData.escaped(difference.text()))
+	for i in mini(found.size(), MAX_DIFFERENCES_SHOWN):
+		var line := UltraReplayData.escaped(found[i].text())
+		lines.append("  [color=#ff9a6a]%s[/color]" % line)
+	if found.size() > MAX_DIFFERENCES_SHOWN:
+		lines.append("  … %d more" % (found.size() - MAX_DIFFERENCES_SHOWN))
 	return "\n".join(lines)
 
 
