@@ -66,6 +66,9 @@ func test_a_second_file_shows_on_the_same_timeline() -> void:
 	var names: Array = view.tracks().map(func(row: Array) -> String: return str(row[0]))
 	assert_eq(names.slice(0, 2), ["State", "State ▸ 2nd"], "the bands one above the other")
 	assert_true(view.is_state_row(1))
+	assert_eq(
+		view.row_y(2), TimelineView.ROW * 2 + TimelineView.STRIP + 4.0, "the strip under the bands"
+	)
 	assert_eq(view.compare_model.state_spans.size(), 2, "Moving, then Vaulting")
 	var heights := TimelineView.strip_heights(dock.comparison, 30.0)
 	assert_eq(heights.size(), 10)
@@ -204,3 +207,16 @@ func test_a_refusal_from_the_rerun_is_shown_and_nothing_is_compared() -> void:
 	dock.take_rerun_result(refused)
 	assert_null(dock.comparison)
 	assert_string_contains(dock._compare_status.text, "Re-run refused: recorded mid-run")
+
+
+func test_live_frames_from_the_game_end_the_comparison_of_a_file() -> void:
+	UltraReplayFile.save(_run(), PATH_A)
+	dock.open_file(PATH_A)
+	dock.show_comparison(_run(3), "second")
+	assert_not_null(dock.comparison)
+	dock.live = true
+	var frame := UltraReplayFrame.new()
+	frame.player = {"state": "Moving"}
+	dock.add_live_frame(frame)
+	assert_null(dock.comparison, "a live run is compared with nothing")
+	assert_eq(dock.replay_path, "", "and it has no file to re-run")

@@ -166,3 +166,11 @@ func test_frames_without_positions_or_with_odd_values_compare_safely() -> void:
 	assert_eq(found.size(), 1, "the cast with id 3 (as text)")
 	assert_eq(found[0].text(), "cast 3: failed → not made")
 	assert_no_engine_errors()
+
+
+func test_casts_that_flipped_are_listed_before_those_made_in_one_run_only() -> void:
+	var other := _run(-1, 0.0, 26)
+	(other.get_frame(27).player["casts"] as Array).append({"id": "a_ledge", "success": false})
+	var found := UltraReplayCompare.compare(_run(), other).differences(27)
+	var texts: Array = found.map(func(d: UltraReplayCompare.Difference) -> String: return d.text())
+	assert_eq(texts, ["cast vault_height: passed → failed", "cast a_ledge: not made → failed"])

@@ -12,7 +12,7 @@ const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_
 ## The model the pose is shown on (a scene with a Skeleton3D).
 var model_scene: PackedScene
 ## The second run's ghost colour (alpha: how opaque).
-var ghost_color := Color(0.55, 0.8, 1.0, 0.35)
+var ghost_color := Color(0.2, 0.7, 1.0, 0.5)
 
 var _model: Node3D
 var _modifier: UltraReplayPoseModifier

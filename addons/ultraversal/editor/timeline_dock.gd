@@ -214,6 +214,9 @@ func add_live_frame(frame: UltraReplayFrame) -> void:
 	if replay == null or replay.capacity == 0:
 		replay = UltraReplay.new()
 		replay.capacity = 1800
+		replay_path = ""
+		if compare_replay != null:
+			clear_comparison()  # the live run is compared with nothing
 	replay.push_frame(frame)
 	if Engine.get_process_frames() % 6 == 0:
 		model = UltraTimelineModel.from_replay(replay)

@@ -3,9 +3,9 @@ extends Control
 ## The replay timeline, drawn from an UltraTimelineModel: the state as coloured spans, a row per
 ## ability and per held input, markers for switches (white), errors (red) and events such as a
 ## respawn (an amber diamond), and the playhead.
-## Comparing two runs, the second run's state band sits right under the first's, the first
-## divergence is a magenta line across every track and a strip at the bottom draws the distance
-## between the bodies on each frame (the strip's top is the largest distance).
+## Comparing two runs, the second run's state band sits right under the first's, a strip under
+## both draws the distance between the bodies on each frame (the strip's top is the largest
+## distance), and the first divergence is a magenta line across every track.
 ## Click or drag to pick a frame.
 
 ## Emitted when the user picks a frame (click or drag).
@@ -81,6 +81,14 @@ func is_state_row(row: int) -> bool:
 	return row == 0 or (row == 1 and compare_model != null)
 
 
+## The top of row [param row] of [method tracks], pixels: comparing, the deviation strip sits
+## under the two state bands.
+func row_y(row: int) -> float:
+	if comparison != null and compare_model != null and row >= 2:
+		return ROW * row + STRIP + 4.0
+	return ROW * row
+
+
 ## Frames the timeline spans: the longer run's when comparing.
 func span_frames() -> int:
 	if model == null:
@@ -143,9 +151,7 @@ func _pick(x: float) -> void:
 
 
 func _update_size() -> void:
-	custom_minimum_size.y = (
-		ROW * maxi(tracks().size(), 1) + ROW + (STRIP + 4.0 if comparison != null else 0.0)
-	)
+	custom_minimum_size.y = row_y(maxi(tracks().size(), 1)) + ROW
 
 
 func _draw() -> void:
@@ -158,7 +164,7 @@ func _draw() -> void:
 	var width := maxf(size.x - GUTTER, 1.0)
 	var rows := tracks()
 	for r in rows.size():
-		var y := ROW * r
+		var y := row_y(r)
 		var label := str(rows[r][0])
 		draw_string(
 			font, Vector2(4, y + ROW - 5), label, HORIZONTAL_ALIGNMENT_LEFT, GUTTER - 8, font_size
@@ -178,7 +184,7 @@ func _draw() -> void:
 					font_size,
 					Color.BLACK
 				)
-	var bottom := ROW * rows.size()
+	var bottom := row_y(rows.size())
 	for marker in model.markers:
 		var x := GUTTER + x_of(marker.frame, width)
 		if marker.kind == "error":
@@ -208,13 +214,14 @@ func _draw() -> void:
 		else:
 			draw_line(Vector2(x, bottom + 4), Vector2(x, bottom + ROW), Color(1, 1, 1, 0.6))
 	if comparison != null:
-		_draw_comparison(bottom + ROW + 4.0, width, font, font_size)
+		_draw_comparison(row_y(2) - STRIP - 2.0, bottom + ROW, width, font, font_size)
 	var head := GUTTER + x_of(current_frame, width)
 	draw_line(Vector2(head, 0), Vector2(head, size.y), Color(1, 0.85, 0.3), 2.0)
 
 
-## The deviation strip at [param top] and the first divergence's line across every track.
-func _draw_comparison(top: float, width: float, font: Font, font_size: int) -> void:
+## The deviation strip at [param top] and the first divergence's line across every track, down
+## to [param bottom].
+func _draw_comparison(top: float, bottom: float, width: float, font: Font, font_size: int) -> void:
 	draw_rect(Rect2(GUTTER, top, width, STRIP), Color(0.16, 0.17, 0.2))
 	draw_string(
 		font,
@@ -235,10 +242,10 @@ func _draw_comparison(top: float, width: float, font: Font, font_size: int) -> v
 		)
 	if comparison.first_divergence >= 0:
 		var x := GUTTER + x_of(comparison.first_divergence, width)
-		draw_line(Vector2(x, 0), Vector2(x, top + STRIP), DIVERGENCE_COLOR, 2.0)
+		draw_line(Vector2(x, 0), Vector2(x, bottom), DIVERGENCE_COLOR, 2.0)
 		draw_string(
 			font,
-			Vector2(x + 3, top - 3),
+			Vector2(x + 3, top + 12),
 			"diverges",
 			HORIZONTAL_ALIGNMENT_LEFT,
 			-1,

@@ -173,8 +173,8 @@ func differences(frame: int) -> Array[Difference]:
 
 
 ## The casts of [param frame_a] and [param frame_b] (matched by their [code]id[/code]) that
-## passed in one and failed in the other, or were made in one only ("passed", "failed",
-## "not made"), in the order of their ids. A cast's result is its [code]success[/code] flag.
+## passed in one and failed in the other (first, in the order of their ids), then those made in
+## one only ("passed", "failed", "not made"). A cast's result is its [code]success[/code] flag.
 static func cast_differences(
 	frame_a: UltraReplayFrame, frame_b: UltraReplayFrame
 ) -> Array[Difference]:
@@ -188,11 +188,18 @@ static func cast_differences(
 		if not casts_a.has(id):
 			ids.append(id)
 	ids.sort()
+	var made_in_one: Array[Difference] = []
 	for id in ids:
 		var result_a := _result_text(casts_a.get(id))
 		var result_b := _result_text(casts_b.get(id))
-		if result_a != result_b:
-			found.append(Difference.new("cast", id, result_a, result_b))
+		if result_a == result_b:
+			continue
+		var difference := Difference.new("cast", id, result_a, result_b)
+		if casts_a.has(id) and casts_b.has(id):
+			found.append(difference)
+		else:
+			made_in_one.append(difference)
+	found.append_array(made_in_one)
 	return found
 
 
