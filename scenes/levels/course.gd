@@ -238,8 +238,8 @@ func tour_steps() -> Array[Dictionary]:
 
 
 ## A second attempt at the line, racing the first one's ghost (steps of
-## [code]tools/tour.gd[/code]): back on the start, the same drop and roll, then half a second
-## lost before the box, so the ghost vaults ahead.
+## [code]tools/tour.gd[/code]): back on the start, the same drop and roll, then a stop, so the
+## ghost walks on and vaults the box ahead.
 func ghost_race_steps() -> Array[Dictionary]:
 	const IMAGES := "res://scenes/levels/images/"
 	return [
@@ -250,10 +250,11 @@ func ghost_race_steps() -> Array[Dictionary]:
 		{"wait": 58},
 		{"hold": ["roll"], "frames": 1},
 		{"wait": 72},
-		{"wait": 30},
-		{"hold": ["move_forward"], "frames": 28},
+		# Standing there, the view turned 25° left: the ghost walks on and vaults the box.
+		{"hold": ["look_left"], "frames": 17},
+		{"wait": 40},
 		{"shot": "ghost", "picture": IMAGES + "ghost.jpg"},
-		{"hold": ["move_forward"], "frames": 22},
+		{"wait": 10},
 	]
 
 
