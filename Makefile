@@ -4,6 +4,7 @@
 #   make bench   benchmarks (BENCH <name> <value> <unit> lines)
 #   make shots   re-take the README and tutorial pictures
 #   make soak    ten minutes of seeded random play on the course: errors, NaN, falls, memory
+#   make rerun   re-run a replay through the real player (REPLAY=<file> [SET="<change> …"])
 #   make editor  open the project in the Godot editor (under Xvfb where there is no display)
 #   make package the Asset Library downloads and listings in out/package/ (docs/PACKAGING.md)
 SHELL := /bin/bash
@@ -25,10 +26,10 @@ RUNNER ?= auto
 RUNNER_BASE := tests/framework/selected/project_test_base.gd
 
 .PHONY: FORCE help setup godot test format format-check lint unit play-check play bench shots soak \
-	replay-check editor editor-shot clean package package-check asset-library-branch
+	replay-check rerun editor editor-shot clean package package-check asset-library-branch
 
 help:
-	@sed -n '2,8p' Makefile | sed 's/^# *//'
+	@sed -n '2,9p' Makefile | sed 's/^# *//'
 
 ## Set-up -------------------------------------------------------------------
 $(VENV)/.installed: requirements.txt
@@ -148,6 +149,13 @@ editor-shot: setup
 	ULTRAVERSAL_EDITOR_SHOT_SCENE=$(SCENE) ULTRAVERSAL_EDITOR_SHOT_FRAME=$(FRAME) \
 		$(GODOT_SH) --gfx --path . --editor --rendering-driver opengl3 --script res://tools/editor_shot.gd \
 		2>&1 | grep -E 'ultraversal|ERROR' | grep -v 'at exit' || true
+
+# Re-runs a replay through the real player (REPLAY=<file> [SET="res://x.tres:prop=value …"]):
+# prints RERUN frames=… max_deviation=… first_divergence=… and writes <file>_rerun.uvreplay.
+rerun: setup
+	@[ -n "$(REPLAY)" ] || { echo "usage: make rerun REPLAY=<file> [SET=\"res://path.tres:property=value …\"]"; exit 2; }
+	@$(GODOT_SH) --fixed --headless --path . -s res://addons/ultraversal/replay/ultra_rerun_main.gd \
+		-- "$(abspath $(REPLAY))" $(SET) 2>&1 | grep -E '^(RERUN|ERROR|SCRIPT ERROR)'; exit $${PIPESTATUS[0]}
 
 # A replay file's summary, or a one-line error and a non-zero exit for a bad one.
 replay-check: setup

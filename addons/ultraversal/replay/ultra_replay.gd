@@ -9,6 +9,10 @@ extends RefCounted
 
 const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
 const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+const UltraRerunTrack := preload("res://addons/ultraversal/replay/ultra_rerun_track.gd")
+
+## Why a replay without [member rerun] cannot be re-run.
+const NO_RERUN := "it holds no re-run data (recorded without one)"
 
 ## Frames per second the replay was recorded at.
 var frame_rate := 60.0
@@ -23,6 +27,11 @@ var capacity := 0:
 		_trim()
 ## Frames dropped from the front by the capacity so far.
 var dropped_frames := 0
+## What a re-run needs (the scene, the start, every frame's input and fingerprint from the
+## scene's start), or [code]null[/code] when it cannot be re-run ([member rerun_unavailable]).
+var rerun: UltraRerunTrack
+## Why the replay cannot be re-run ("" when [member rerun] is set).
+var rerun_unavailable := NO_RERUN
 ## The last decoding problem of [method get_frame] ("" when none).
 var last_error := ""
 
@@ -123,6 +132,8 @@ func snapshot() -> UltraReplay:
 	copy.frame_rate = frame_rate
 	copy.bone_names = bone_names.duplicate()
 	copy.metadata = metadata.duplicate(true)
+	copy.rerun = rerun.duplicate_track() if rerun != null else null
+	copy.rerun_unavailable = rerun_unavailable
 	copy._frames = _ordered_entries()
 	return copy
 

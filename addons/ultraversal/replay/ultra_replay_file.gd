@@ -11,11 +11,19 @@ extends RefCounted
 ## [codeblock]
 ## "ULTRAVRP"  magic, 8 bytes
 ## u32         format version (FORMAT_VERSION)
-## u32 + JSON  header: frame rate, bone names, metadata (plain data)
+## u32 + JSON  header: frame rate, bone names, metadata (plain data), and "rerun": the re-run
+##             track's header (scene, entity, changes, random seed, start, action and state
+##             names, frame count, replay offset) or "rerun_unavailable": why there is none
 ## u32         frame count
 ## per frame:  u32 length + frame record (UltraReplayFrame.encode)
+## "RRUN"      (when the header has "rerun") the re-run track's frames:
+## u32 + bytes   n × 44 bytes (UltraRerunTrack: held-action masks, look turns, positions,
+##               velocities, states, one array after the other)
 ## "ENDR"      end marker
 ## [/codeblock]
+## Version 2 added the re-run track. A version-1 file reads as before and plays; it cannot be
+## re-run ([member UltraReplay.rerun_unavailable] says so). A version-2 file whose re-run data is
+## unsound reads and plays too, and says why it cannot be re-run.
 ## Reading never decodes objects and never trusts a length: every declared size is checked
 ## against what the file holds, so a truncated, corrupt, foreign or future file is refused with a
 ## message and nothing else changes. Loading checks every frame's structure and keeps the frames
@@ -26,13 +34,23 @@ extends RefCounted
 const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
 const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
 const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+const UltraRerunTrack := preload("res://addons/ultraversal/replay/ultra_rerun_track.gd")
 
 ## The first bytes of a replay (after decompression).
 const MAGIC := "ULTRAVRP"
 ## The end marker.
 const END_MAGIC := "ENDR"
-## The format this code writes; it reads this version only.
-const FORMAT_VERSION := 1
+## The marker of the re-run track's frames.
+const RERUN_MAGIC := "RRUN"
+## The format this code writes (2: with the re-run track); it reads versions 1 and 2.
+const FORMAT_VERSION := 2
+## The first version whose files can hold a re-run track.
+const RERUN_VERSION := 2
+## Why a file of an older version cannot be re-run.
+const OLD_VERSION_NO_RERUN := (
+	"it was written in format version %d, before replays kept what a re-run needs: it plays, "
+	+ "but cannot be re-run"
+)
 ## The file extension replays are saved with.
 const EXTENSION := "uvreplay"
 ## The most frames a file may declare (30 minutes at 240 Hz).
@@ -65,16 +83,16 @@ static func save(replay: UltraReplay, path: String) -> Error:
 		return FileAccess.get_open_error()
 	file.store_buffer(MAGIC.to_ascii_buffer())
 	file.store_32(FORMAT_VERSION)
-	var header := (
-		JSON
-		. stringify(
-			{
-				"frame_rate": replay.frame_rate,
-				"bone_names": Array(replay.bone_names),
-				"metadata": UltraReplayFrame.plain(replay.metadata),
-			}
-		)
-	)
+	var fields := {
+		"frame_rate": replay.frame_rate,
+		"bone_names": Array(replay.bone_names),
+		"metadata": UltraReplayFrame.plain(replay.metadata),
+	}
+	if replay.rerun != null:
+		fields["rerun"] = replay.rerun.to_header()
+	else:
+		fields["rerun_unavailable"] = replay.rerun_unavailable
+	var header := JSON.stringify(fields)
 	var header_bytes := header.to_utf8_buffer()
 	file.store_32(header_bytes.size())
 	file.store_buffer(header_bytes)
@@ -83,6 +101,11 @@ static func save(replay: UltraReplay, path: String) -> Error:
 		var record := replay.get_record(i)
 		file.store_32(record.size())
 		file.store_buffer(record)
+	if replay.rerun != null:
+		var track := replay.rerun.frames_to_bytes()
+		file.store_buffer(RERUN_MAGIC.to_ascii_buffer())
+		file.store_32(track.size())
+		file.store_buffer(track)
 	file.store_buffer(END_MAGIC.to_ascii_buffer())
 	var error := file.get_error()
 	file.close()
@@ -184,7 +207,7 @@ static func _read(file: FileAccess, replay: UltraReplay) -> String:
 			"format version %d is newer than this Ultraversal reads (%d)"
 			% [version, FORMAT_VERSION]
 		)
-	if version != FORMAT_VERSION:
+	if version < 1:
 		return "unknown format version %d" % version
 	var header_size := _read_length(file, MAX_HEADER_BYTES)
 	if header_size < 0:
@@ -198,6 +221,15 @@ static func _read(file: FileAccess, replay: UltraReplay) -> String:
 	var header_error := _apply_header(parser.data, replay)
 	if not header_error.is_empty():
 		return header_error
+	var rerun_header: Variant = null
+	if version < RERUN_VERSION:
+		replay.rerun_unavailable = OLD_VERSION_NO_RERUN % version
+	else:
+		var fields := parser.data as Dictionary
+		rerun_header = fields.get("rerun")
+		replay.rerun_unavailable = UltraReplayData.text(
+			fields.get("rerun_unavailable"), UltraReplay.NO_RERUN
+		)
 	if file.get_length() - file.get_position() < 4:
 		return "truncated before the frame count"
 	var count := file.get_32()
@@ -218,10 +250,30 @@ static func _read(file: FileAccess, replay: UltraReplay) -> String:
 	for index: int in [0, count - 1]:
 		if count > 0 and replay.get_frame(index) == null:
 			return replay.last_error
+	if version >= RERUN_VERSION and rerun_header != null:
+		var track_error := _read_track(file, rerun_header, replay)
+		if not track_error.is_empty():
+			return track_error
 	if file.get_length() - file.get_position() != END_MAGIC.length():
 		return "trailing or missing data after the frames"
 	if file.get_buffer(END_MAGIC.length()).get_string_from_ascii() != END_MAGIC:
 		return "missing end marker (truncated or corrupt)"
+	return ""
+
+
+## Reads the re-run track's frames into [param replay]: a file cut inside them is refused; sound
+## frames with unsound values leave the replay playable, without a re-run, saying why.
+static func _read_track(file: FileAccess, header: Variant, replay: UltraReplay) -> String:
+	if file.get_length() - file.get_position() < RERUN_MAGIC.length() + 4:
+		return "truncated before the re-run data"
+	if file.get_buffer(RERUN_MAGIC.length()).get_string_from_ascii() != RERUN_MAGIC:
+		return "corrupt (the header declares re-run data, the file holds none)"
+	var size := _read_length(file, MAX_FRAMES * UltraRerunTrack.BYTES_PER_FRAME)
+	if size < 0:
+		return "truncated or corrupt re-run data"
+	var error: Array[String] = []
+	replay.rerun = UltraRerunTrack.from_file(header, file.get_buffer(size), error)
+	replay.rerun_unavailable = "" if replay.rerun != null else error[0]
 	return ""
 
 

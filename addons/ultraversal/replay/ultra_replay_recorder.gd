@@ -14,6 +14,13 @@ extends Node
 ## [code]body_y_rotation[/code], [code]get_frame_casts()[/code] (objects with
 ## [code]to_plain()[/code] or [code]to_dictionary()[/code]), and the active state's
 ## [code]get_debug_text()[/code] and [code]get_debug_shapes()[/code].
+## [br][br]With [member record_rerun] it also keeps what a re-run needs (UltraRerunTrack): from
+## the first physics frame of its scene, the entity's start and every frame's held actions, look
+## turn and fingerprint (position, velocity, state), beyond the ring buffer up to
+## [member rerun_capacity] frames. A re-run ([code]make rerun[/code], the dock) needs a recording
+## from the scene's start: pausing [member recording] or recording longer than the capacity ends
+## the track, and the replay then says why it cannot be re-run. The recorder gives the global
+## random numbers [member random_seed] when it enters the tree, so a re-run draws the same ones.
 
 ## Emitted after each recorded frame.
 signal frame_recorded(frame: UltraReplayFrame)
@@ -25,6 +32,7 @@ const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
 const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
 const UltraReplayFile := preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
 const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+const UltraRerunTrack := preload("res://addons/ultraversal/replay/ultra_rerun_track.gd")
 const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 
 ## Physics priority: after every node and after the StateMachine's queued switches.
@@ -59,6 +67,19 @@ static var _held_action_count := -1
 @export var record_debug := true
 ## Where [method save_replay] writes files.
 @export var replay_directory := "user://replays"
+## Whether the recording keeps what a re-run needs from the scene's start (about 44 bytes a frame).
+@export var record_rerun := true
+## Most frames the re-run track keeps from the scene's start (36000: 10 min at 60 Hz); a longer
+## session cannot be re-run.
+@export_range(0, 216000, 1, "or_greater") var rerun_capacity := 36000
+
+## The seed the recorder gives the global random numbers ([method @GlobalScope.seed]) when it
+## enters the tree (0: a new one each time); a re-run sets the recorded one before.
+var random_seed := 0
+## The changes the scene was run with (a re-run sets them; the track keeps them).
+var rerun_changes := PackedStringArray()
+## Why the recording cannot be re-run ("" while its track is sound).
+var rerun_unavailable := ""
 
 ## The frames recorded (a ring buffer of [member capacity] frames).
 var replay := UltraReplay.new()
@@ -79,6 +100,10 @@ var _abilities_entity: Node
 var _last_switch: UltraStateSwitch
 var _last_initiator := ""
 var _events := PackedStringArray()
+var _track: UltraRerunTrack
+var _track_frame := -1
+var _look_at_start := Vector2.ZERO
+var _look_at_end := Vector2.ZERO
 
 
 func _get_configuration_warnings() -> PackedStringArray:
@@ -88,9 +113,19 @@ func _get_configuration_warnings() -> PackedStringArray:
 	return warnings
 
 
+func _enter_tree() -> void:
+	if Engine.is_editor_hint():
+		return
+	if random_seed == 0:
+		random_seed = randi_range(1, 999999999)
+	seed(random_seed)
+
+
 func _ready() -> void:
 	if Engine.is_editor_hint():
 		return
+	if record_rerun:
+		get_tree().physics_frame.connect(_on_physics_frame_started)
 	add_to_group(GROUP)
 	process_physics_priority = PHYSICS_PRIORITY
 	replay.capacity = capacity
@@ -114,6 +149,8 @@ func _ready() -> void:
 
 
 func _exit_tree() -> void:
+	if get_tree().physics_frame.is_connected(_on_physics_frame_started):
+		get_tree().physics_frame.disconnect(_on_physics_frame_started)
 	if _owns_capture and EngineDebugger.has_capture("ultraversal"):
 		EngineDebugger.unregister_message_capture("ultraversal")
 		_owns_capture = false
@@ -155,6 +192,8 @@ func record_frame() -> UltraReplayFrame:
 		if player != null:
 			frame.defer_casts(player.get_frame_casts())
 	replay.push_frame(frame)
+	if _track != null:
+		_track_frame_recorded()
 	frame_recorded.emit(frame)
 	# Every other frame is enough for the timeline and keeps the debugger's queue small.
 	if live_streaming and record_debug and Engine.get_physics_frames() % 2 == 0:
@@ -234,6 +273,14 @@ func save_replay(path: String = "") -> String:
 		var stamp := Time.get_datetime_string_from_system(false, true).replace(":", "-")
 		path = replay_directory.path_join("replay_%s.%s" % [stamp, UltraReplayFile.EXTENSION])
 	var snapshot := replay.snapshot()
+	if _track != null:
+		snapshot.rerun = _track.duplicate_track()
+		snapshot.rerun.replay_offset = _track.frame_count() - snapshot.frame_count()
+		snapshot.rerun_unavailable = ""
+	else:
+		snapshot.rerun_unavailable = (
+			rerun_unavailable if not rerun_unavailable.is_empty() else UltraReplay.NO_RERUN
+		)
 	snapshot.metadata = {
 		"scene": str(get_tree().current_scene.scene_file_path) if get_tree().current_scene else "",
 		"entity": String(entity.name) if entity != null else "",
@@ -363,8 +410,14 @@ func _channels() -> UltraAnimationChannels:
 	return null
 
 
-func _game_data() -> Dictionary:
-	# The input is the same for every recorder of a physics frame: looked up once per frame.
+## The re-run track this recorder keeps ([code]null[/code] when the recording cannot be re-run:
+## [member rerun_unavailable] says why), shared: read it, do not change it.
+func get_rerun_track() -> UltraRerunTrack:
+	return _track
+
+
+## The non-UI actions held in this physics frame (shared by every recorder of the frame).
+func _held_actions() -> Array:
 	var physics_frame := Engine.get_physics_frames()
 	if physics_frame != _held_frame or _actions.size() != _held_action_count:
 		_held_frame = physics_frame
@@ -373,7 +426,112 @@ func _game_data() -> Dictionary:
 		for action in _actions:
 			if Input.is_action_pressed(action):
 				_held.append(String(action))
-	var held := _held
+	return _held
+
+
+## At the start of each physics frame, after the input events: the look they turned; at the
+## first, the track's start.
+func _on_physics_frame_started() -> void:
+	if not is_instance_valid(entity) or (_track == null and not rerun_unavailable.is_empty()):
+		return
+	if not recording:
+		if _track != null:
+			_end_track("recording was paused at frame %d" % _track.frame_count())
+		return
+	if _track == null:
+		_begin_track()
+		if _track == null:
+			return
+	elif _track_frame != Engine.get_physics_frames() - 1:
+		_end_track("a physics frame was not recorded after frame %d" % _track.frame_count())
+		return
+	_track_frame = Engine.get_physics_frames()
+	_look_at_start = _look_of(entity)
+
+
+# The track begins at the first physics frame: the scene is the entity's top node under the
+# root (the running scene, or one added beside it), loaded from a file.
+func _begin_track() -> void:
+	var top := entity as Node
+	while top.get_parent() != null and top.get_parent() != get_tree().root:
+		top = top.get_parent()
+	if top.scene_file_path.is_empty():
+		_end_track("its scene was built in code (no scene file to load again)")
+		return
+	var track := UltraRerunTrack.new()
+	track.scene = top.scene_file_path
+	track.entity = top.get_path_to(entity)
+	track.changes = rerun_changes.duplicate()
+	track.random_seed = random_seed
+	var names := PackedStringArray()
+	for action in _actions:
+		names.append(String(action))
+	track.set_actions(names)
+	if names.size() > UltraRerunTrack.MAX_ACTIONS:
+		_end_track("the game has more than %d input actions" % UltraRerunTrack.MAX_ACTIONS)
+		return
+	track.start = start_of(entity, _server)
+	_track = track
+	_look_at_end = _look_of(entity)
+
+
+## The body's start as a track keeps it (plain data): transform, velocity, look, yaw, state.
+static func start_of(body: Node3D, server: UltraComponent.StateMachineScript) -> Dictionary:
+	var character := body as CharacterBody3D
+	var state: UltraState = null
+	if server != null and server.has_entity(body):
+		state = server.get_current_state(body)
+	return {
+		"transform": UltraReplayFrame.plain_transform(body.global_transform),
+		"velocity": UltraReplayFrame.plain(character.velocity if character != null else Vector3()),
+		"look_angle": UltraReplayFrame.plain(_look_of(body)),
+		"body_y_rotation": UltraReplayData.number(body.get(&"body_y_rotation"), 0.0),
+		"state": "" if state == null else String(state.name),
+	}
+
+
+func _track_frame_recorded() -> void:
+	if _track_frame != Engine.get_physics_frames():
+		_end_track(
+			"a frame was recorded outside the physics step at frame %d" % _track.frame_count()
+		)
+		return
+	if rerun_capacity > 0 and _track.frame_count() >= rerun_capacity:
+		_end_track("it is longer than the re-run capacity (%d frames)" % rerun_capacity)
+		return
+	var turn := _look_at_start - _look_at_end
+	turn.x = wrapf(turn.x, -PI, PI)
+	_look_at_end = _look_of(entity)
+	var body := entity as CharacterBody3D
+	var state: UltraState = null
+	if _server != null and _server.has_entity(entity):
+		state = _server.get_current_state(entity)
+	_track.push(
+		_track.mask_of(_held_actions()),
+		turn,
+		entity.global_position,
+		body.velocity if body != null else Vector3.ZERO,
+		"" if state == null else String(state.name)
+	)
+
+
+func _end_track(reason: String) -> void:
+	_track = null
+	rerun_unavailable = reason
+
+
+static func _look_of(body: Node) -> Vector2:
+	var player := body as UltraPlayer
+	if player != null:
+		return player.look_angle
+	var look: Variant = body.get(&"look_angle")
+	return look as Vector2 if look is Vector2 else Vector2.ZERO
+
+
+func _game_data() -> Dictionary:
+	# The input is the same for every recorder of a physics frame: looked up once per frame.
+	var physics_frame := Engine.get_physics_frames()
+	var held := _held_actions()
 	var data := {
 		"fps": Engine.get_frames_per_second(),
 		"physics_frame": physics_frame,
