@@ -437,6 +437,8 @@ func _on_physics_frame_started() -> void:
 	if not recording:
 		if _track != null:
 			_end_track("recording was paused at frame %d" % _track.frame_count())
+		else:
+			_end_track("recording did not begin at the scene's start")
 		return
 	if _track == null:
 		_begin_track()

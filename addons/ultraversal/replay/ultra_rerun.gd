@@ -101,8 +101,8 @@ class _Restore:
 static func run(tree: SceneTree, replay: UltraReplay, changes: Array = []) -> Result:
 	var result := Result.new()
 	if replay == null or replay.rerun == null:
-		result.error = "cannot be re-run: " + (
-			replay.rerun_unavailable if replay != null else "no replay"
+		result.error = (
+			"cannot be re-run: " + (replay.rerun_unavailable if replay != null else "no replay")
 		)
 		return result
 	var track := replay.rerun
