@@ -2,7 +2,8 @@ extends PlayerStatesTest
 ## Odd replay files, built by a seeded fuzzer from a real recording: each is refused by
 ## UltraReplayFile with a message, or read to the end by every reader — the timeline model, the
 ## editor's dock and 3D preview, the frame drawer, the overlay, playback on the real model, and
-## replay-check's summary — without one engine or script error and without a NaN on a bone.
+## replay-check's summary, the re-run (refused with the reason: the run is in a scene built in
+## code) — without one engine or script error and without a NaN on a bone.
 ## [br][br]The mutants work on the plain (decompressed) stream: type swaps at every depth of the
 ## debug data, infinities and NaN in vectors and floats, truncations, flipped bits, huge declared
 ## lengths, deep nesting, empty and missing keys. The same seed gives the same mutants.
@@ -12,6 +13,7 @@ const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
 const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
 const UltraReplayFile := preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
 const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+const UltraRerun := preload("res://addons/ultraversal/replay/ultra_rerun.gd")
 const UltraTimelineModel := preload("res://addons/ultraversal/replay/ultra_timeline_model.gd")
 const ReplayPreview := preload("res://addons/ultraversal/editor/replay_preview.gd")
 const TimelineDock := preload("res://addons/ultraversal/editor/timeline_dock.gd")
@@ -509,6 +511,7 @@ func _read_everywhere(path: String) -> String:
 	var replay := result.replay
 	if summary.begins_with("error: "):
 		return "summary refuses an accepted file: " + summary
+	var rerun_problem: String = await _rerun_refusal(replay)
 	var model := UltraTimelineModel.from_replay(replay)
 	if model.frame_count != replay.frame_count():
 		return "the timeline model has %d frames of %d" % [model.frame_count, replay.frame_count()]
@@ -519,7 +522,7 @@ func _read_everywhere(path: String) -> String:
 		_dock.select_frame(i)
 	_dock._next_error()
 	_show_in_preview(replay)
-	var problem := _play_back(replay)
+	var problem := rerun_problem + _play_back(replay)
 	var drawer := UltraDebugDraw.drawer()
 	if drawer != null:
 		drawer.redraw()
@@ -529,6 +532,17 @@ func _read_everywhere(path: String) -> String:
 	if _bad_preview_bones > 0:
 		problem += " %d non-finite bones in the preview" % _bad_preview_bones
 	return problem
+
+
+## What is wrong with the re-run's answer to [param replay] (no track here: refused with its
+## reason), or "".
+func _rerun_refusal(replay: UltraReplay) -> String:
+	var rerun: UltraRerun.Result = await UltraRerun.run(get_tree(), replay)
+	if rerun.error.is_empty() and replay.rerun == null:
+		return "re-ran a replay without re-run data"
+	if not rerun.error.contains(replay.rerun_unavailable):
+		return "the re-run's refusal '%s' does not give the replay's reason" % rerun.error
+	return ""
 
 
 ## Plays [param replay] with the player's own debug replay (real model, camera, bar, overlay with

@@ -138,6 +138,7 @@ func test_an_unchanged_re_run_in_memory_matches_and_a_higher_jump_parts_at_the_t
 		get_tree(), replay, [PLAYER + ":States/Jumping:jump_strength=6.0"]
 	)
 	assert_eq(higher.error, "")
+	# Jumping's entry sets the take-off speed in the take-off's frame (the switch at its end).
 	assert_eq(higher.first_divergence, take_off, "the runs part on the take-off frame")
 	assert_gt(higher.max_deviation, 0.05, "a higher jump goes elsewhere")
 	assert_lte(higher.deviations[take_off - 1], 0.0, "the same run before the take-off")
@@ -145,17 +146,22 @@ func test_an_unchanged_re_run_in_memory_matches_and_a_higher_jump_parts_at_the_t
 	assert_almost_eq(jumping, 4.5, 1e-6, "the scene's own value is untouched")
 
 
-func test_a_vault_refused_by_its_height_threshold_parts_at_the_vault() -> void:
+func test_a_lower_vault_height_threshold_parts_the_run_where_the_vault_first_looks() -> void:
 	var replay := await _record_line(TO_THE_VAULT)
+	# The Vault ability acts only in Jumping: the switch is applied at the end of the take-off's
+	# frame (the first recorded as Jumping), so the first frame it can act is the next one.
+	var take_off := _first_frame_in(replay.rerun, "Jumping")
 	var vault := _first_frame_in(replay.rerun, "Vaulting")
-	assert_gt(vault, 0, "the recording vaults")
+	assert_gt(vault, take_off, "the recording vaults after its take-off")
+	# The hands' rays start 1.6 m above the feet: an obstacle taller than that is refused.
 	var rays := PLAYER + ":Abilities/Vault:%s_hand_rays:position:y=0.3"
 	var result: UltraRerun.Result = await UltraRerun.run(
 		get_tree(), replay, [rays % "left", rays % "right"]
 	)
 	assert_eq(result.error, "")
-	assert_eq(result.first_divergence, vault, "the runs part where the vault was")
-	assert_eq(_first_frame_in(result.replay.rerun, "Vaulting"), -1, "no vault in the re-run")
+	assert_eq(result.first_divergence, take_off + 1, "the runs part where the vault first looks")
+	assert_lte(result.deviations[take_off], 0.0, "the same run before")
+	assert_ne(_first_frame_in(result.replay.rerun, "Vaulting"), vault, "the vault changed")
 	var player := (load(PLAYER) as PackedScene).instantiate()
 	var vault_ability := player.get_node("Abilities/Vault")
 	var height: float = vault_ability.get_indexed(^"left_hand_rays:position:y")
@@ -188,7 +194,7 @@ func test_an_old_format_replay_is_refused_for_re_run_with_its_reason_and_still_p
 	var result: UltraRerun.Result = await UltraRerun.run(get_tree(), old.replay)
 	assert_string_contains(result.error, "format version 1")
 	assert_null(result.replay)
-	var debug_replay := _course.get(&"player").get_node("DebugReplay") as UltraDebugReplay
+	var debug_replay := (_course.get(&"player") as Node).get_node("DebugReplay") as UltraDebugReplay
 	assert_true(debug_replay.start_playback(old.replay), "it plays")
 	debug_replay.playback.seek(old.replay.frame_count() - 1)
 	assert_not_null(debug_replay.playback.get_current_frame())

@@ -134,7 +134,8 @@ static func load_file(path: String) -> LoadResult:
 	return result
 
 
-## One line about the replay at [param path]: frames, duration, rate, bones — or the error.
+## One line about the replay at [param path]: frames, duration, rate, bones, whether it can be
+## re-run — or the error.
 static func summary(path: String) -> String:
 	var result := load_file(path)
 	if result.replay == null:
@@ -145,8 +146,13 @@ static func summary(path: String) -> String:
 	for frame in replay.frames():
 		with_model += 1 if frame.has_model else 0
 		with_debug += 1 if not frame.player.is_empty() or not frame.game.is_empty() else 0
+	var rerun := (
+		"re-run: %d frames from the start of %s" % [replay.rerun.frame_count(), replay.rerun.scene]
+		if replay.rerun != null
+		else "cannot be re-run: " + replay.rerun_unavailable
+	)
 	return (
-		"%s: %d frames, %.2f s at %.0f Hz, %d bones, %d frames with model data, %d with debug data"
+		"%s: %d frames, %.2f s at %.0f Hz, %d bones, %d frames with model data, %d with debug data, %s"
 		% [
 			path.get_file(),
 			replay.frame_count(),
@@ -155,6 +161,7 @@ static func summary(path: String) -> String:
 			replay.bone_names.size(),
 			with_model,
 			with_debug,
+			rerun,
 		]
 	)
 

@@ -1,0 +1,73 @@
+extends SceneTree
+## Re-run benchmark: 30 s of the course's parkour line recorded, then re-run headless through
+## the real player (UltraRerun, as `make rerun` does); prints its time and its speed against real
+## time. Run with `make bench`.
+
+const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraRerun := preload("res://addons/ultraversal/replay/ultra_rerun.gd")
+const COURSE := "res://scenes/levels/course.tscn"
+const ON_THE_LINE := 'res://scenes/levels/course.tscn:.:start_spawn="RunStart"'
+const SECONDS := 30
+
+
+func _init() -> void:
+	_run.call_deferred()
+
+
+func _run() -> void:
+	var replay: UltraReplay = await _record(SECONDS * 60)
+	if replay == null or replay.rerun == null:
+		print("# the recording cannot be re-run")
+		quit(1)
+		return
+	var t0 := Time.get_ticks_usec()
+	var result: UltraRerun.Result = await UltraRerun.run(self, replay)
+	var seconds := float(Time.get_ticks_usec() - t0) / 1e6
+	if not result.error.is_empty():
+		print("# re-run refused: " + result.error)
+		quit(1)
+		return
+	var played := result.frames / replay.frame_rate
+	print("BENCH rerun_30s %.2f s" % seconds)
+	print("BENCH rerun_30s_faster_than_real_time %.1f x" % (played / seconds))
+	print("# %s" % result.line())
+	quit(0)
+
+
+## Records [param frames] of the line (its scripted input) with the course's own recorder.
+func _record(frames: int) -> UltraReplay:
+	var course := (load(COURSE) as PackedScene).instantiate()
+	course.set(&"start_spawn", "RunStart")
+	var player := course.get(&"player") as Node
+	var recorder: UltraReplayRecorder = null
+	for node in course.find_children("*", "UltraReplayRecorder", true, false):
+		if (node as UltraReplayRecorder).entity == player:
+			recorder = node as UltraReplayRecorder
+	recorder.rerun_changes = PackedStringArray([ON_THE_LINE])
+	root.add_child(course)
+	var played := 0
+	for step: Dictionary in course.call(&"parkour_run_steps"):
+		var held: Array = step.get("hold", [])
+		for action in InputMap.get_actions():
+			if String(action).begins_with("ui_"):
+				continue
+			if held.has(String(action)):
+				Input.action_press(action)
+			else:
+				Input.action_release(action)
+		var count := mini(step.get("wait", step.get("frames", 0)) as int, frames - played)
+		for i in count:
+			await physics_frame
+		# The next step's input between two frames, as a player's keys come.
+		await process_frame
+		played += count
+		if played >= frames:
+			break
+	for action in InputMap.get_actions():
+		Input.action_release(action)
+	var replay := recorder.replay.snapshot()
+	var track := recorder.get_rerun_track()
+	replay.rerun = track.duplicate_track() if track != null else null
+	root.remove_child(course)
+	course.free()
+	return replay
