@@ -177,6 +177,33 @@ func _course_player_state_value(property: StringName) -> float:
 	return value
 
 
+func test_the_look_turned_between_frames_is_re_run() -> void:
+	var turned := await _record_walk_with_a_turn(Vector2(0.4, 0.1))
+	var straight := await _record_walk_with_a_turn(Vector2.ZERO)
+	var at := 10
+	assert_almost_eq(turned.rerun.look_turn(at).x, 0.4, 1e-6, "the mouse's turn is recorded")
+	assert_almost_eq(turned.rerun.look_turn(at).y, 0.1, 1e-6)
+	assert_eq(turned.rerun.look_turn(at + 1), Vector2.ZERO, "once")
+	var without := turned.rerun.compare(straight.rerun)
+	assert_gt(without.first_divergence, at - 1, "the turn matters (the control)")
+	var result: UltraRerun.Result = await UltraRerun.run(get_tree(), turned)
+	assert_eq(result.error, "")
+	assert_eq(result.first_divergence, -1, "re-run with its turn: the same run")
+
+
+## Records 10 frames of walking, a look turn of [param turn] between two frames (as the mouse
+## does), and 30 more.
+func _record_walk_with_a_turn(turn: Vector2) -> UltraReplay:
+	var recorder := _add_course()
+	await hold_for(&"move_forward", 10)
+	var look := (_course.get(&"player") as Node).get_node("Abilities/Look") as ParkourLook
+	look.turn(turn.x, turn.y)
+	await hold_for(&"move_forward", 30)
+	var path := recorder.save_replay(DIR.path_join("walk.uvreplay"))
+	_remove_course()
+	return UltraReplayFile.load_file(path).replay
+
+
 #endregion
 
 
