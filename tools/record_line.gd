@@ -1,6 +1,7 @@
 extends SceneTree
-## Records the course's parkour line (its scripted run from the start marker) to a replay that
-## can be re-run: [code]-- <path> [frames][/code].
+## Records the course's parkour line (its scripted run from the start marker) into a replay that
+## can be re-run ([code]make rerun REPLAY=<path>[/code]): [code]-- <path> [frames][/code]
+## (default [code]user://line.uvreplay[/code], the whole line). Prints the path and the frames.
 
 const COURSE := "res://scenes/levels/course.tscn"
 const START_CHANGE := 'res://scenes/levels/course.tscn:.:start_spawn="RunStart"'
