@@ -21,8 +21,10 @@ func _run() -> void:
 		quit(1)
 		return
 	var t0 := Time.get_ticks_usec()
+	var cpu0 := _cpu_seconds()
 	var result: UltraRerun.Result = await UltraRerun.run(self, replay)
 	var seconds := float(Time.get_ticks_usec() - t0) / 1e6
+	var cpu := _cpu_seconds() - cpu0
 	if not result.error.is_empty():
 		print("# re-run refused: " + result.error)
 		quit(1)
@@ -30,8 +32,27 @@ func _run() -> void:
 	var played := result.frames / replay.frame_rate
 	print("BENCH rerun_30s %.2f s" % seconds)
 	print("BENCH rerun_30s_faster_than_real_time %.1f x" % (played / seconds))
+	if cpu0 >= 0.0:
+		# On a machine shared with other work the wall time waits for the CPU; this is the
+		# process's own CPU time for the same re-run (Linux: /proc/self/stat).
+		print("BENCH rerun_30s_cpu %.2f s" % cpu)
 	print("# %s" % result.line())
 	quit(0)
+
+
+## This process's CPU time (user + system) in seconds, or −1 where /proc is missing.
+static func _cpu_seconds() -> float:
+	var file := FileAccess.open("/proc/self/stat", FileAccess.READ)
+	if file == null:
+		return -1.0
+	var stat := file.get_line()
+	if stat.is_empty():
+		return -1.0
+	# The fields after the command name (in parentheses, which may hold spaces).
+	var fields := stat.substr(stat.rfind(")") + 2).split(" ")
+	if fields.size() < 13:
+		return -1.0
+	return (fields[11].to_float() + fields[12].to_float()) / 100.0
 
 
 ## Records [param frames] of the line (its scripted input) with the course's own recorder.
