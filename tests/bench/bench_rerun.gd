@@ -5,6 +5,7 @@ extends SceneTree
 
 const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
 const UltraRerun := preload("res://addons/ultraversal/replay/ultra_rerun.gd")
+const UltraRerunTrack := preload("res://addons/ultraversal/replay/ultra_rerun_track.gd")
 const COURSE := "res://scenes/levels/course.tscn"
 const ON_THE_LINE := 'res://scenes/levels/course.tscn:.:start_spawn="RunStart"'
 const SECONDS := 30
@@ -37,7 +38,20 @@ func _run() -> void:
 		# process's own CPU time for the same re-run (Linux: /proc/self/stat).
 		print("BENCH rerun_30s_cpu %.2f s" % cpu)
 	print("# %s" % result.line())
+	_bench_track()
 	quit(0)
+
+
+## What keeping the re-run track adds to a recorded frame: the held mask and one push.
+func _bench_track() -> void:
+	var track := UltraRerunTrack.new()
+	track.set_actions(PackedStringArray(["move_forward", "run", "jump", "crouch", "slide"]))
+	var held: Array = ["move_forward", "run"]
+	var frames := 36000
+	var t0 := Time.get_ticks_usec()
+	for i in frames:
+		track.push(track.mask_of(held), Vector2.ZERO, Vector3(i, 0, 0), Vector3.ONE, "Moving")
+	print("BENCH rerun_track_push_per_frame %.2f us" % (float(Time.get_ticks_usec() - t0) / frames))
 
 
 ## This process's CPU time (user + system) in seconds, or −1 where /proc is missing.

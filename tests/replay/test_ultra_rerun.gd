@@ -292,7 +292,7 @@ func test_the_recorder_says_why_a_recording_cannot_be_re_run() -> void:
 	assert_null(recorder.get_rerun_track())
 	var saved := UltraReplayFile.load_file(recorder.save_replay(DIR.path_join("paused.uvreplay")))
 	assert_null(saved.replay.rerun)
-	assert_string_contains(saved.replay.rerun_unavailable, "paused", "the file keeps why")
+	assert_string_contains(saved.replay.rerun_unavailable, "paused")
 	_remove_course()
 	var built := Node3D.new()
 	var player := (load(PLAYER) as PackedScene).instantiate() as Node3D

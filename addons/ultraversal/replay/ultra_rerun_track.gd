@@ -99,11 +99,17 @@ func frame_count() -> int:
 func push(
 	mask: int, look_turn: Vector2, position: Vector3, velocity: Vector3, state: String
 ) -> void:
-	_held.append(mask)
-	_look.append_array([look_turn.x, look_turn.y])
-	_position.append_array([position.x, position.y, position.z])
-	_velocity.append_array([velocity.x, velocity.y, velocity.z])
-	_state.append(_index_of(state))
+	# One value at a time: no temporary arrays (this runs every physics frame).
+	_held.push_back(mask)
+	_look.push_back(look_turn.x)
+	_look.push_back(look_turn.y)
+	_position.push_back(position.x)
+	_position.push_back(position.y)
+	_position.push_back(position.z)
+	_velocity.push_back(velocity.x)
+	_velocity.push_back(velocity.y)
+	_velocity.push_back(velocity.z)
+	_state.push_back(_index_of(state))
 
 
 ## The actions held in frame [param index].
