@@ -39,7 +39,8 @@ const _DEGREES := "-180,180,0.1,radians_as_degrees"
 @export_group("Camera")
 ## A camera that follows the eyes (first person sees from the real head); optional.
 @export var camera: Camera3D
-## Where the eyes are relative to the head bone, in the model's space at rest (metres).
+## Where the eyes are relative to the head bone, in the model's space at rest (metres whatever
+## the skeleton's scale, −Z forward: turned with the rig's facing).
 @export var eye_offset := Vector3(0.0, 0.1, -0.09)
 #endregion
 
@@ -62,6 +63,12 @@ var _head := -1
 var _neck_rest_rotation := Quaternion.IDENTITY
 var _head_rest_rotation := Quaternion.IDENTITY
 var _head_rest_global_rotation_inverse := Quaternion.IDENTITY
+## The neck's and head's global rest rotations in the model's space (C) and their inverses: a
+## model-space rotation R becomes the local [code]C⁻¹ · R · C[/code] on top of the rest.
+var _neck_frame := Quaternion.IDENTITY
+var _neck_frame_inverse := Quaternion.IDENTITY
+var _head_frame := Quaternion.IDENTITY
+var _head_frame_inverse := Quaternion.IDENTITY
 
 
 ## The thesis' neck curve: 100 % of the pitch at 0°, 50 % looking straight up (90°).
@@ -118,6 +125,11 @@ func _resolve_bones(skeleton: Skeleton3D) -> bool:
 	_head_rest_rotation = skeleton.get_bone_rest(_head).basis.get_rotation_quaternion()
 	var head_rest_global := skeleton.get_bone_global_rest(_head).basis.get_rotation_quaternion()
 	_head_rest_global_rotation_inverse = head_rest_global.inverse()
+	var neck_rest_global := skeleton.get_bone_global_rest(_neck).basis.get_rotation_quaternion()
+	_neck_frame = _facing_turn.inverse() * neck_rest_global
+	_neck_frame_inverse = _neck_frame.inverse()
+	_head_frame = _facing_turn.inverse() * head_rest_global
+	_head_frame_inverse = _head_frame.inverse()
 	_slot_bones[Slot.NECK] = _neck
 	_slot_bones[Slot.HEAD] = _head
 	return true
@@ -138,6 +150,9 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	var neck := Quaternion(Vector3.UP, look.x) * Quaternion(Vector3.RIGHT, neck_pitch)
 	## head = Quaternion(RIGHT, head pitch): no yaw
 	var head := Quaternion(Vector3.RIGHT, head_pitch)
+	## model-space rotations onto the bones' own frames: C⁻¹ · R · C
+	neck = _neck_frame_inverse * neck * _neck_frame
+	head = _head_frame_inverse * head * _head_frame
 	# No NaN reaches a bone (a NaN curve value would give a NaN quaternion).
 	if neck.is_finite() and head.is_finite():
 		skeleton.set_bone_pose_rotation(_neck, (_neck_rest_rotation * neck).normalized())
@@ -145,7 +160,7 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	if camera != null and is_instance_valid(camera):
 		var eyes := eyes_transform(skeleton)
 		if eyes.is_finite():
-			camera.global_transform = skeleton.global_transform * eyes
+			camera.global_transform = (skeleton.global_transform * eyes).orthonormalized()
 
 
 ## Also publishes [constant UltraModelAnimator.Slot.EYES] ([method eyes_transform]).
@@ -156,13 +171,16 @@ func publish_slots() -> void:
 
 
 ## The eyes' transform in the skeleton's space: the head's rotation since rest applied to a view
-## that looks down −Z at rest, placed at [member eye_offset] from the head bone.
+## that looks along the rig's forward at rest, placed at [member eye_offset] (metres, in the
+## model's space) from the head bone.
 func eyes_transform(skeleton: Skeleton3D) -> Transform3D:
 	if _head < 0:
 		return Transform3D.IDENTITY
 	var head := skeleton.get_bone_global_pose(_head)
-	var turn := head.basis.get_rotation_quaternion() * _head_rest_global_rotation_inverse
-	return Transform3D(Basis(turn), head.origin + turn * eye_offset)
+	## view = turn since rest · facing; eyes = head + view · eye_offset (metres → units)
+	var view := head.basis.get_rotation_quaternion() * _head_rest_global_rotation_inverse
+	view *= _facing_turn
+	return Transform3D(Basis(view), head.origin + view * eye_offset * units_per_metre(skeleton))
 
 
 func _bone_names() -> Array[StringName]:

@@ -11,6 +11,12 @@ extends SkeletonModifier3D
 ## again whenever a bone name export or the skeleton's bone list changes. Poses go through
 ## [method set_bone_rotation] and [method set_bone_position], which refuse non-finite values,
 ## so no NaN ever reaches a bone.
+## [br][br]Rigs: the animators read every bone frame from the rest pose, never assume one. Offsets
+## they take are in metres whatever the skeleton's scale ([method units_per_metre]), and the
+## model's space faces [code]−Z[/code] (a [Node3D]'s forward, [code]+X[/code] its right): a rig
+## whose rest faces [code]+Z[/code] ([constant Vector3.MODEL_FRONT]; [member facing], found from
+## the rest pose by [method UltraRigProportions.rest_forward]) is turned to face [code]−Z[/code]
+## by the torso animator, and every model-space rotation and offset is turned with it.
 
 ## A body part whose transform the animators publish (for colliders and the replay).
 enum Slot {
@@ -34,6 +40,25 @@ enum Slot {
 	FOOT_R,
 }
 
+## Which way a rig's rest pose faces, in the skeleton's space.
+enum Facing {
+	## Found from the rest pose ([method UltraRigProportions.rest_forward]).
+	AUTO,
+	## Faces [code]−Z[/code], a [Node3D]'s forward (the mannequin).
+	NEGATIVE_Z,
+	## Faces [code]+Z[/code], [constant Vector3.MODEL_FRONT] (Godot's humanoid profile, most glTF
+	## imports).
+	POSITIVE_Z,
+}
+
+@export_group("Rig")
+## Which way the rig faces at rest; AUTO reads it from the rest pose (toes ahead of the ankles).
+@export var facing := Facing.AUTO:
+	set(value):
+		facing = value
+		invalidate_bones()
+@export_group("")
+
 ## The transform of every slot this animator moves, in the skeleton's space, as of the last
 ## [method publish_slots]. Keys are [enum Slot] values.
 var slot_transforms: Dictionary[int, Transform3D] = {}
@@ -43,6 +68,10 @@ var _resolved_version := -1
 var _bones_valid := false
 ## Slot → bone index, filled by subclasses in [method _resolve_bones].
 var _slot_bones: Dictionary[int, int] = {}
+## The rig's facing as a rotation in the skeleton's space: the model's space (−Z forward) turned
+## onto the rig's rest (identity, or a half turn about UP for a rig facing +Z). Set before
+## [method _resolve_bones].
+var _facing_turn := Quaternion.IDENTITY
 
 
 func _process_modification_with_delta(delta: float) -> void:
@@ -53,6 +82,7 @@ func _process_modification_with_delta(delta: float) -> void:
 		_resolved_skeleton = skeleton
 		_resolved_version = skeleton.get_version()
 		_slot_bones.clear()
+		_facing_turn = facing_turn(skeleton, facing)
 		_bones_valid = _resolve_bones(skeleton)
 	if _bones_valid:
 		_animate(skeleton, delta)
@@ -87,6 +117,23 @@ func invalidate_bones() -> void:
 	_resolved_version = -1
 	_bones_valid = false
 	update_configuration_warnings()
+
+
+## The rotation, in [param skeleton]'s space, that turns the model's space (−Z forward) onto the
+## rig's rest facing [param which]: identity for a rig facing −Z, a half turn about UP for one
+## facing +Z.
+static func facing_turn(skeleton: Skeleton3D, which: Facing = Facing.AUTO) -> Quaternion:
+	var positive := which == Facing.POSITIVE_Z
+	if which == Facing.AUTO:
+		positive = UltraRigProportions.rest_forward(skeleton).z > 0.0
+	return Quaternion(Vector3.UP, PI) if positive else Quaternion.IDENTITY
+
+
+## How many of [param skeleton]'s units make a metre in the world (100 for bones in centimetres
+## under a node scaled 0.01): offsets given in metres are multiplied by it.
+static func units_per_metre(skeleton: Node3D) -> float:
+	var scale := absf(skeleton.global_basis.determinant()) ** (1.0 / 3.0)
+	return 1.0 / scale if is_finite(scale) and scale > 1e-9 else 1.0
 
 
 ## Sets [param bone]'s pose rotation to [param rotation] (normalised) unless it is not finite or

@@ -12,12 +12,18 @@ extends UltraModelAnimator
 ## core offset    = y_rot * Vector3(x, y + default_core_y_offset, z)
 ## spine bone i   = twist(spine_twist * twist_influence_i) * curl(spine_curl * curl_influence_i)
 ## [/codeblock]
-## Rotations apply on top of each bone's rest rotation; the offset is added to the core's rest
-## position (in the skeleton's space).
+## The rotations are about the model's axes (UP, RIGHT = +X, BACK = +Z of a body facing −Z),
+## whatever the bones' own frames: each bone's rotation is its rest turned by them
+## ([code]Q_global = R · Q_rest[/code], the spine's shares chained), so a bone rolled about its
+## own length in the rest keeps that roll. The offsets are in metres (turned by the yaw), added to
+## the core's rest position whatever the skeleton's scale. A rig whose rest faces [code]+Z[/code]
+## ([member UltraModelAnimator.facing]) is turned by the core to face [code]−Z[/code], the
+## model's forward.
 
 #region Pose
 @export_group("Pose")
-## Sideways offset of the core (metres, +X is the model's right), turned by [member core_yaw].
+## Sideways offset of the core (metres whatever the skeleton's scale, +X is the model's right),
+## turned by [member core_yaw].
 @export_range(-1.0, 1.0, 0.001, "or_less", "or_greater", "suffix:m") var core_x_offset := 0.0
 ## Vertical offset of the core (metres), added to [member default_core_y_offset].
 @export_range(-1.0, 1.0, 0.001, "or_less", "or_greater", "suffix:m") var core_y_offset := 0.0
@@ -79,9 +85,22 @@ extends UltraModelAnimator
 
 var _core := -1
 var _spine: PackedInt32Array = PackedInt32Array([-1, -1, -1])
+## The core's rest position in the skeleton's space, turned to face −Z.
 var _core_rest_position := Vector3.ZERO
+## The core's rest rotation in the model's space (the skeleton's, turned to face −Z).
 var _core_rest_rotation := Quaternion.IDENTITY
+## The core's parent's global rest (identity when the core is a root bone), inverted.
+var _core_parent_rest_inverse := Transform3D.IDENTITY
+var _core_parent_rest_rotation_inverse := Quaternion.IDENTITY
 var _spine_rest_rotations: Array[Quaternion] = [
+	Quaternion.IDENTITY, Quaternion.IDENTITY, Quaternion.IDENTITY
+]
+## Each spine bone's global rest rotation in the model's space (C), and its inverse: a
+## model-space rotation R becomes the local [code]C⁻¹ · R · C[/code] on top of the rest.
+var _spine_frames: Array[Quaternion] = [
+	Quaternion.IDENTITY, Quaternion.IDENTITY, Quaternion.IDENTITY
+]
+var _spine_frames_inverse: Array[Quaternion] = [
 	Quaternion.IDENTITY, Quaternion.IDENTITY, Quaternion.IDENTITY
 ]
 
@@ -124,11 +143,20 @@ func _resolve_bones(skeleton: Skeleton3D) -> bool:
 	_spine[2] = skeleton.find_bone(upper_spine_bone)
 	if _core < 0 or _spine.has(-1):
 		return false
-	var core_rest := skeleton.get_bone_rest(_core)
-	_core_rest_position = core_rest.origin
-	_core_rest_rotation = core_rest.basis.get_rotation_quaternion()
+	var turn_back := _facing_turn.inverse()
+	var core_rest := skeleton.get_bone_global_rest(_core)
+	_core_rest_position = turn_back * core_rest.origin
+	_core_rest_rotation = turn_back * core_rest.basis.get_rotation_quaternion()
+	_core_parent_rest_inverse = Transform3D.IDENTITY
+	var core_parent := skeleton.get_bone_parent(_core)
+	if core_parent >= 0:
+		_core_parent_rest_inverse = skeleton.get_bone_global_rest(core_parent).affine_inverse()
+	_core_parent_rest_rotation_inverse = _core_parent_rest_inverse.basis.get_rotation_quaternion()
 	for i in 3:
 		_spine_rest_rotations[i] = skeleton.get_bone_rest(_spine[i]).basis.get_rotation_quaternion()
+		var rest_global := skeleton.get_bone_global_rest(_spine[i]).basis.get_rotation_quaternion()
+		_spine_frames[i] = turn_back * rest_global
+		_spine_frames_inverse[i] = _spine_frames[i].inverse()
 	_slot_bones[Slot.PELVIS] = _core
 	_slot_bones[Slot.TORSO] = _spine[1]
 	_slot_bones[Slot.CHEST] = _spine[2]
@@ -157,8 +185,9 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	# The formulas of core_rotation(), core_offset() and spine_rotation(), inlined.
 	## y_rot = Quaternion(UP, core_yaw)
 	var y_rot := Quaternion(Vector3.UP, yaw)
-	## core offset = y_rot * Vector3(x, y + default_y, z)
-	var position := _core_rest_position + y_rot * Vector3(x, y, z)
+	## core offset = y_rot * Vector3(x, y + default_y, z), metres → the skeleton's units
+	var offset := y_rot * Vector3(x, y, z) * units_per_metre(skeleton)
+	var position := _core_parent_rest_inverse * (_core_rest_position + offset)
 	## core rotation = y_rot * (tilt_quat * lean_quat)
 	var rotation := y_rot * (Quaternion(Vector3.RIGHT, tilt) * Quaternion(Vector3.BACK, lean))
 	## spine bone i = twist(spine_twist * twist_influence_i) * curl(spine_curl * curl_influence_i)
@@ -177,8 +206,13 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	# No NaN reaches a bone: everything checked before anything is set.
 	if not (position.is_finite() and (rotation * lower * middle * upper).is_finite()):
 		return
+	## core: Q_global = core rotation · Q_rest (model space); spine i: C⁻¹ · R_i · C on its rest
+	var core := _core_parent_rest_rotation_inverse * rotation * _core_rest_rotation
+	lower = _spine_frames_inverse[0] * lower * _spine_frames[0]
+	middle = _spine_frames_inverse[1] * middle * _spine_frames[1]
+	upper = _spine_frames_inverse[2] * upper * _spine_frames[2]
 	skeleton.set_bone_pose_position(_core, position)
-	skeleton.set_bone_pose_rotation(_core, (rotation * _core_rest_rotation).normalized())
+	skeleton.set_bone_pose_rotation(_core, core.normalized())
 	skeleton.set_bone_pose_rotation(_spine[0], (_spine_rest_rotations[0] * lower).normalized())
 	skeleton.set_bone_pose_rotation(_spine[1], (_spine_rest_rotations[1] * middle).normalized())
 	skeleton.set_bone_pose_rotation(_spine[2], (_spine_rest_rotations[2] * upper).normalized())

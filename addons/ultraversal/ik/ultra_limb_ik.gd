@@ -178,6 +178,19 @@ static func end_rotation(
 	return rotation.normalized() if rotation.is_finite() else lower_rotation
 
 
+## The solver's frame of a bone along unit [param along] whose next bone folds toward
+## [param fold_side] (only its part perpendicular to [param along] counts): [code]+Y[/code] along
+## the bone, [code]−Z[/code] toward the fold side, [code]X[/code] the hinge. Stage 3 gives the
+## upper bone this frame ([code]fold_side[/code] = the lower bone's direction); the animators
+## build it for the rest pose to map the solver's frames onto a rig's own bone frames.
+static func bone_frame(along: Vector3, fold_side: Vector3) -> Quaternion:
+	var back := along * along.dot(fold_side) - fold_side
+	if back.length_squared() < _TINY_SQUARED:
+		back = any_perpendicular(along)
+	back = back.normalized()
+	return Basis(along.cross(back), along, back).get_rotation_quaternion()
+
+
 ## The shortest rotation taking unit vector [param from] onto unit vector [param to]; a half
 ## turn about a perpendicular axis when they are opposite.
 static func shortest_arc(from: Vector3, to: Vector3) -> Quaternion:
