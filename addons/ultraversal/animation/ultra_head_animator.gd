@@ -42,6 +42,12 @@ const _DEGREES := "-180,180,0.1,radians_as_degrees"
 ## Where the eyes are relative to the head bone, in the model's space at rest (metres whatever
 ## the skeleton's scale, −Z forward: turned with the rig's facing).
 @export var eye_offset := Vector3(0.0, 0.1, -0.09)
+## Whether the camera sits between the rig's eye bones where the head has them (children named
+## like eyes: [method UltraRigProportions.eye_bones]) rather than at [member eye_offset].
+@export var use_eye_bones := true:
+	set(value):
+		use_eye_bones = value
+		invalidate_bones()
 #endregion
 
 #region Bones
@@ -65,6 +71,10 @@ var _head_rest_rotation := Quaternion.IDENTITY
 var _head_rest_global_rotation_inverse := Quaternion.IDENTITY
 ## The neck's and head's global rest rotations in the model's space (C) and their inverses: a
 ## model-space rotation R becomes the local [code]C⁻¹ · R · C[/code] on top of the rest.
+## From the head bone to the middle of its eye bones at rest, in the skeleton's space and
+## units; used when [member use_eye_bones] found eye bones.
+var _eye_bones_offset := Vector3.ZERO
+var _has_eye_bones := false
 var _neck_frame := Quaternion.IDENTITY
 var _neck_frame_inverse := Quaternion.IDENTITY
 var _head_frame := Quaternion.IDENTITY
@@ -130,6 +140,15 @@ func _resolve_bones(skeleton: Skeleton3D) -> bool:
 	_neck_frame_inverse = _neck_frame.inverse()
 	_head_frame = _facing_turn.inverse() * head_rest_global
 	_head_frame_inverse = _head_frame.inverse()
+	var eyes := PackedInt32Array()
+	if use_eye_bones:
+		eyes = UltraRigProportions.eye_bones(skeleton, _head)
+	_has_eye_bones = not eyes.is_empty()
+	_eye_bones_offset = Vector3.ZERO
+	for eye in eyes:
+		_eye_bones_offset += skeleton.get_bone_global_rest(eye).origin / eyes.size()
+	if _has_eye_bones:
+		_eye_bones_offset -= skeleton.get_bone_global_rest(_head).origin
 	_slot_bones[Slot.NECK] = _neck
 	_slot_bones[Slot.HEAD] = _head
 	return true
@@ -171,15 +190,19 @@ func publish_slots() -> void:
 
 
 ## The eyes' transform in the skeleton's space: the head's rotation since rest applied to a view
-## that looks along the rig's forward at rest, placed at [member eye_offset] (metres, in the
-## model's space) from the head bone.
+## that looks along the rig's forward at rest, placed between the eye bones or at
+## [member eye_offset] (metres, in the model's space) from the head bone.
 func eyes_transform(skeleton: Skeleton3D) -> Transform3D:
 	if _head < 0:
 		return Transform3D.IDENTITY
 	var head := skeleton.get_bone_global_pose(_head)
-	## view = turn since rest · facing; eyes = head + view · eye_offset (metres → units)
-	var view := head.basis.get_rotation_quaternion() * _head_rest_global_rotation_inverse
-	view *= _facing_turn
+	## turn = the head's rotation since rest; view = turn · facing
+	var turn := head.basis.get_rotation_quaternion() * _head_rest_global_rotation_inverse
+	var view := turn * _facing_turn
+	if _has_eye_bones:
+		## eyes = head + turn · (eye bones − head at rest)
+		return Transform3D(Basis(view), head.origin + turn * _eye_bones_offset)
+	## eyes = head + view · eye_offset (metres → the skeleton's units)
 	return Transform3D(Basis(view), head.origin + view * eye_offset * units_per_metre(skeleton))
 
 

@@ -307,6 +307,9 @@ func _raise_shoulder(skeleton: Skeleton3D, target: Vector3) -> Transform3D:
 	## down = the chest's turn since rest · DOWN; raise = ∠(down, target − shoulder)
 	var down := chest_rotation * _shoulder_parent_rest_inverse * Vector3.DOWN
 	var axis := down.cross(reach)
+	if axis.length_squared() < 1e-10:
+		# Straight overhead (or down): turn the clavicle's own line toward the hand.
+		axis = (shoulder - origin).cross(reach)
 	var rotation := rest_rotation
 	var share := finite_or(shoulder_share)
 	if axis.length_squared() > 1e-10 and reach.is_finite():

@@ -203,19 +203,27 @@ static func rest_forward(skeleton: Skeleton3D) -> Vector3:
 	return Vector3.FORWARD
 
 
-## The mean height (metres, from the skeleton's origin) of the eye bones: children of
-## [param head] named like eyes ([code]LeftEye[/code], [code]J_Adj_L_FaceEye[/code],
-## [code]mixamorig:LeftEye[/code]) that sit above it; NAN when the head has none.
-static func _eye_bones_height(skeleton: Skeleton3D, head: int, scale: float) -> float:
-	var head_origin := skeleton.get_bone_global_rest(head).origin
-	var total := 0.0
-	var found := 0
+## The eye bones of [param head]: its children named like eyes ([code]LeftEye[/code],
+## [code]J_Adj_L_FaceEye[/code], [code]mixamorig:LeftEye[/code]) that sit above it at rest.
+static func eye_bones(skeleton: Skeleton3D, head: int) -> PackedInt32Array:
+	var found := PackedInt32Array()
+	if head < 0:
+		return found
+	var head_y := skeleton.get_bone_global_rest(head).origin.y
 	for child in skeleton.get_bone_children(head):
-		var name := String(skeleton.get_bone_name(child)).to_lower()
-		if not name.contains("eye"):
-			continue
-		var origin := skeleton.get_bone_global_rest(child).origin
-		if origin.y > head_origin.y:
-			total += origin.y
-			found += 1
-	return NAN if found == 0 else total / found * scale
+		var bone_name := String(skeleton.get_bone_name(child)).to_lower()
+		if bone_name.contains("eye") and skeleton.get_bone_global_rest(child).origin.y > head_y:
+			found.append(child)
+	return found
+
+
+## The mean height (metres, from the skeleton's origin) of [param head]'s [method eye_bones]; NAN
+## when it has none.
+static func _eye_bones_height(skeleton: Skeleton3D, head: int, scale: float) -> float:
+	var eyes := eye_bones(skeleton, head)
+	if eyes.is_empty():
+		return NAN
+	var total := 0.0
+	for eye in eyes:
+		total += skeleton.get_bone_global_rest(eye).origin.y
+	return total / eyes.size() * scale
