@@ -264,7 +264,14 @@ func _read_rest_frames() -> void:
 func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	if bend_vector != _align_bend:
 		_read_rest_frames()
-	var target := current_target(skeleton)
+	var target := target_position
+	if target_node != null:
+		target = current_target(skeleton)
+	else:
+		# units_per_metre(), inlined (metres → the skeleton's units; 1 unless it is scaled).
+		var scale_squared := skeleton.global_basis.x.length_squared()
+		if scale_squared != 1.0 and scale_squared > 1e-18 and is_finite(scale_squared):
+			target /= sqrt(scale_squared)
 	var parent_global := Transform3D.IDENTITY
 	if _shoulder >= 0:
 		parent_global = _raise_shoulder(skeleton, target)

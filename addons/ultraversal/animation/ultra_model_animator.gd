@@ -130,10 +130,13 @@ static func facing_turn(skeleton: Skeleton3D, which: Facing = Facing.AUTO) -> Qu
 
 
 ## How many of [param skeleton]'s units make a metre in the world (100 for bones in centimetres
-## under a node scaled 0.01): offsets given in metres are multiplied by it.
+## under a node scaled 0.01; the scale is taken as uniform): offsets given in metres are
+## multiplied by it.
 static func units_per_metre(skeleton: Node3D) -> float:
-	var scale := absf(skeleton.global_basis.determinant()) ** (1.0 / 3.0)
-	return 1.0 / scale if is_finite(scale) and scale > 1e-9 else 1.0
+	var scale_squared := skeleton.global_basis.x.length_squared()
+	if scale_squared == 1.0:
+		return 1.0
+	return 1.0 / sqrt(scale_squared) if scale_squared > 1e-18 and is_finite(scale_squared) else 1.0
 
 
 ## Sets [param bone]'s pose rotation to [param rotation] (normalised) unless it is not finite or
