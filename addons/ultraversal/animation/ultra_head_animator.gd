@@ -69,16 +69,16 @@ var _head := -1
 var _neck_rest_rotation := Quaternion.IDENTITY
 var _head_rest_rotation := Quaternion.IDENTITY
 var _head_rest_global_rotation_inverse := Quaternion.IDENTITY
-## The neck's and head's global rest rotations in the model's space (C) and their inverses: a
-## model-space rotation R becomes the local [code]C⁻¹ · R · C[/code] on top of the rest.
 ## From the head bone to the middle of its eye bones at rest, in the skeleton's space and
 ## units; used when [member use_eye_bones] found eye bones.
 var _eye_bones_offset := Vector3.ZERO
 var _has_eye_bones := false
-var _neck_frame := Quaternion.IDENTITY
-var _neck_frame_inverse := Quaternion.IDENTITY
-var _head_frame := Quaternion.IDENTITY
-var _head_frame_inverse := Quaternion.IDENTITY
+## The model's UP and RIGHT in the neck's and the head's rest frames ([code]C⁻¹·UP[/code], C the
+## bone's global rest rotation in the model's space): a rotation about them on top of the rest
+## is the same rotation about the model's axes ([code]rest · C⁻¹ · R · C[/code]).
+var _neck_up := Vector3.UP
+var _neck_right := Vector3.RIGHT
+var _head_right := Vector3.RIGHT
 
 
 ## The thesis' neck curve: 100 % of the pitch at 0°, 50 % looking straight up (90°).
@@ -136,10 +136,10 @@ func _resolve_bones(skeleton: Skeleton3D) -> bool:
 	var head_rest_global := skeleton.get_bone_global_rest(_head).basis.get_rotation_quaternion()
 	_head_rest_global_rotation_inverse = head_rest_global.inverse()
 	var neck_rest_global := skeleton.get_bone_global_rest(_neck).basis.get_rotation_quaternion()
-	_neck_frame = _facing_turn.inverse() * neck_rest_global
-	_neck_frame_inverse = _neck_frame.inverse()
-	_head_frame = _facing_turn.inverse() * head_rest_global
-	_head_frame_inverse = _head_frame.inverse()
+	var to_neck := (_facing_turn.inverse() * neck_rest_global).inverse()
+	_neck_up = to_neck * Vector3.UP
+	_neck_right = to_neck * Vector3.RIGHT
+	_head_right = (_facing_turn.inverse() * head_rest_global).inverse() * Vector3.RIGHT
 	var eyes := PackedInt32Array()
 	if use_eye_bones:
 		eyes = UltraRigProportions.eye_bones(skeleton, _head)
@@ -165,13 +165,11 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	var head_curve := look_y_angle_head_influence_curve
 	var neck_pitch := pitch * (1.0 if neck_curve == null else neck_curve.sample(diff))
 	var head_pitch := pitch * (0.0 if head_curve == null else head_curve.sample(diff))
+	# UP and RIGHT are the model's, seen in each bone's rest frame (_neck_up, …).
 	## neck = Quaternion(UP, look.x) * Quaternion(RIGHT, neck pitch): pitch first, then yaw
-	var neck := Quaternion(Vector3.UP, look.x) * Quaternion(Vector3.RIGHT, neck_pitch)
+	var neck := Quaternion(_neck_up, look.x) * Quaternion(_neck_right, neck_pitch)
 	## head = Quaternion(RIGHT, head pitch): no yaw
-	var head := Quaternion(Vector3.RIGHT, head_pitch)
-	## model-space rotations onto the bones' own frames: C⁻¹ · R · C
-	neck = _neck_frame_inverse * neck * _neck_frame
-	head = _head_frame_inverse * head * _head_frame
+	var head := Quaternion(_head_right, head_pitch)
 	# No NaN reaches a bone (a NaN curve value would give a NaN quaternion).
 	if neck.is_finite() and head.is_finite():
 		skeleton.set_bone_pose_rotation(_neck, (_neck_rest_rotation * neck).normalized())
@@ -203,7 +201,12 @@ func eyes_transform(skeleton: Skeleton3D) -> Transform3D:
 		## eyes = head + turn · (eye bones − head at rest)
 		return Transform3D(Basis(view), head.origin + turn * _eye_bones_offset)
 	## eyes = head + view · eye_offset (metres → the skeleton's units)
-	return Transform3D(Basis(view), head.origin + view * eye_offset * units_per_metre(skeleton))
+	var offset := view * eye_offset
+	# units_per_metre(), inlined (1 unless the skeleton is scaled).
+	var scale_squared := skeleton.global_basis.x.length_squared()
+	if scale_squared != 1.0 and scale_squared > 1e-18 and is_finite(scale_squared):
+		offset /= sqrt(scale_squared)
+	return Transform3D(Basis(view), head.origin + offset)
 
 
 func _bone_names() -> Array[StringName]:

@@ -95,14 +95,18 @@ var _core_parent_rest_rotation_inverse := Quaternion.IDENTITY
 var _spine_rest_rotations: Array[Quaternion] = [
 	Quaternion.IDENTITY, Quaternion.IDENTITY, Quaternion.IDENTITY
 ]
-## Each spine bone's global rest rotation in the model's space (C), and its inverse: a
-## model-space rotation R becomes the local [code]C⁻¹ · R · C[/code] on top of the rest.
-var _spine_frames: Array[Quaternion] = [
-	Quaternion.IDENTITY, Quaternion.IDENTITY, Quaternion.IDENTITY
-]
-var _spine_frames_inverse: Array[Quaternion] = [
-	Quaternion.IDENTITY, Quaternion.IDENTITY, Quaternion.IDENTITY
-]
+## The model's UP and RIGHT in each spine bone's rest frame ([code]C⁻¹·UP[/code],
+## [code]C⁻¹·RIGHT[/code], C the bone's global rest rotation in the model's space): a rotation
+## about them on top of the rest is the same rotation about the model's axes
+## ([code]rest · C⁻¹ · R · C[/code]), whatever the bone's own frame.
+var _spine_up := PackedVector3Array([Vector3.UP, Vector3.UP, Vector3.UP])
+var _spine_right := PackedVector3Array([Vector3.RIGHT, Vector3.RIGHT, Vector3.RIGHT])
+## The model's UP, RIGHT and BACK in the frame of the core's parent, and the core's rest
+## rotation there: the core's local rotation is [code]P⁻¹ · R · C = (P⁻¹ R P) · (P⁻¹ C)[/code].
+var _core_up := Vector3.UP
+var _core_right := Vector3.RIGHT
+var _core_back := Vector3.BACK
+var _core_rest_in_parent := Quaternion.IDENTITY
 
 
 ## The core's rotation for [param yaw], [param tilt] and [param lean]:
@@ -155,8 +159,14 @@ func _resolve_bones(skeleton: Skeleton3D) -> bool:
 	for i in 3:
 		_spine_rest_rotations[i] = skeleton.get_bone_rest(_spine[i]).basis.get_rotation_quaternion()
 		var rest_global := skeleton.get_bone_global_rest(_spine[i]).basis.get_rotation_quaternion()
-		_spine_frames[i] = turn_back * rest_global
-		_spine_frames_inverse[i] = _spine_frames[i].inverse()
+		var to_bone := (turn_back * rest_global).inverse()
+		_spine_up[i] = to_bone * Vector3.UP
+		_spine_right[i] = to_bone * Vector3.RIGHT
+	var to_parent := _core_parent_rest_rotation_inverse
+	_core_up = to_parent * Vector3.UP
+	_core_right = to_parent * Vector3.RIGHT
+	_core_back = to_parent * Vector3.BACK
+	_core_rest_in_parent = to_parent * _core_rest_rotation
 	_slot_bones[Slot.PELVIS] = _core
 	_slot_bones[Slot.TORSO] = _spine[1]
 	_slot_bones[Slot.CHEST] = _spine[2]
@@ -186,33 +196,36 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	## y_rot = Quaternion(UP, core_yaw)
 	var y_rot := Quaternion(Vector3.UP, yaw)
 	## core offset = y_rot * Vector3(x, y + default_y, z), metres → the skeleton's units
-	var offset := y_rot * Vector3(x, y, z) * units_per_metre(skeleton)
+	var offset := y_rot * Vector3(x, y, z)
+	# units_per_metre(), inlined (1 unless the skeleton is scaled).
+	var scale_squared := skeleton.global_basis.x.length_squared()
+	if scale_squared != 1.0 and scale_squared > 1e-18 and is_finite(scale_squared):
+		offset /= sqrt(scale_squared)
 	var position := _core_parent_rest_inverse * (_core_rest_position + offset)
+	# The model's axes as seen in each bone's rest frame (_core_up, _spine_up, …): the same
+	# rotations whatever the rig's bone frames.
 	## core rotation = y_rot * (tilt_quat * lean_quat)
-	var rotation := y_rot * (Quaternion(Vector3.RIGHT, tilt) * Quaternion(Vector3.BACK, lean))
+	var rotation := (
+		Quaternion(_core_up, yaw) * (Quaternion(_core_right, tilt) * Quaternion(_core_back, lean))
+	)
 	## spine bone i = twist(spine_twist * twist_influence_i) * curl(spine_curl * curl_influence_i)
 	var lower := (
-		Quaternion(Vector3.UP, twist * lower_spine_twist_influence)
-		* Quaternion(Vector3.RIGHT, curl * lower_spine_curl_influence)
+		Quaternion(_spine_up[0], twist * lower_spine_twist_influence)
+		* Quaternion(_spine_right[0], curl * lower_spine_curl_influence)
 	)
 	var middle := (
-		Quaternion(Vector3.UP, twist * middle_spine_twist_influence)
-		* Quaternion(Vector3.RIGHT, curl * middle_spine_curl_influence)
+		Quaternion(_spine_up[1], twist * middle_spine_twist_influence)
+		* Quaternion(_spine_right[1], curl * middle_spine_curl_influence)
 	)
 	var upper := (
-		Quaternion(Vector3.UP, twist * upper_spine_twist_influence)
-		* Quaternion(Vector3.RIGHT, curl * upper_spine_curl_influence)
+		Quaternion(_spine_up[2], twist * upper_spine_twist_influence)
+		* Quaternion(_spine_right[2], curl * upper_spine_curl_influence)
 	)
 	# No NaN reaches a bone: everything checked before anything is set.
 	if not (position.is_finite() and (rotation * lower * middle * upper).is_finite()):
 		return
-	## core: Q_global = core rotation · Q_rest (model space); spine i: C⁻¹ · R_i · C on its rest
-	var core := _core_parent_rest_rotation_inverse * rotation * _core_rest_rotation
-	lower = _spine_frames_inverse[0] * lower * _spine_frames[0]
-	middle = _spine_frames_inverse[1] * middle * _spine_frames[1]
-	upper = _spine_frames_inverse[2] * upper * _spine_frames[2]
 	skeleton.set_bone_pose_position(_core, position)
-	skeleton.set_bone_pose_rotation(_core, core.normalized())
+	skeleton.set_bone_pose_rotation(_core, (rotation * _core_rest_in_parent).normalized())
 	skeleton.set_bone_pose_rotation(_spine[0], (_spine_rest_rotations[0] * lower).normalized())
 	skeleton.set_bone_pose_rotation(_spine[1], (_spine_rest_rotations[1] * middle).normalized())
 	skeleton.set_bone_pose_rotation(_spine[2], (_spine_rest_rotations[2] * upper).normalized())
