@@ -369,3 +369,16 @@ func test_proportions_are_measured_in_metres_at_any_size() -> void:
 	assert_almost_eq(godot.eye_height, 1.4, 1e-3, "the profile's eye bones")
 	assert_almost_eq(godot.leg_length, 0.75, 1e-3, "the profile's leg")
 	assert_almost_eq(godot.ankle_height, 0.0, 1e-3, "the profile's ankle on its floor")
+
+
+func test_a_shoulder_bone_that_is_not_the_arms_parent_warns() -> void:
+	var model := add_rig_model(RigBuilder.humanoid_skeleton(RigBuilder.Rest.T, false))
+	assert_false(
+		"Shoulder Bone" in "".join(model.left_arm._get_configuration_warnings()),
+		"control: the default (found) clavicle does not warn"
+	)
+	model.left_arm.shoulder_bone = &"LeftShoulder"
+	assert_eq(model.left_arm._get_configuration_warnings().size(), 0, "the real clavicle")
+	model.left_arm.shoulder_bone = &"UpperChest"
+	var warnings := "".join(model.left_arm._get_configuration_warnings())
+	assert_string_contains(warnings, "is not the parent of LeftUpperArm")

@@ -282,3 +282,19 @@ func test_shortest_arc_handles_opposite_vectors() -> void:
 	assert_vector3_near(q * Vector3.DOWN, Vector3.UP, 1e-6)
 	var r := UltraLimbIK.shortest_arc(Vector3.DOWN, Vector3.RIGHT)
 	assert_vector3_near(r * Vector3.DOWN, Vector3.RIGHT, 1e-6)
+
+
+func test_bone_frame_is_the_frame_stage_3_gives_the_upper_bone() -> void:
+	var worst := 0.0
+	for i in SAMPLES:
+		var pose := _solve(_random_case())
+		var along_upper := (pose.elbow - pose.root).normalized()
+		var along_lower := (pose.end - pose.elbow).normalized()
+		var frame := UltraLimbIK.bone_frame(along_upper, along_lower)
+		worst = maxf(worst, rotation_between(frame, pose.upper_rotation))
+	assert_lt(worst, 1e-3, "bone_frame(upper, lower) = stage 3's upper rotation")
+	# The fold side's part along the bone does not count; a fold side along it still gives a frame.
+	var frame := UltraLimbIK.bone_frame(Vector3.DOWN, Vector3(0.0, -5.0, 1.0))
+	assert_vector3_near(frame * Vector3.UP, Vector3.DOWN, 1e-6, "+Y along the bone")
+	assert_vector3_near(frame * Vector3.FORWARD, Vector3.BACK, 1e-6, "−Z toward the fold side")
+	assert_true(UltraLimbIK.bone_frame(Vector3.DOWN, Vector3.DOWN).is_finite(), "degenerate")
