@@ -8,7 +8,8 @@ extends SkeletonModifier3D
 ## Subclasses override [method _resolve_bones] (look up bone indices, cache rest data) and
 ## [method _animate] (pose the bones, once per skeleton update); [method publish_slots] reads
 ## the final pose into [member slot_transforms]. Bone indices are looked up
-## again whenever a bone name export or the skeleton's bone list changes. Poses go through
+## again whenever a bone name export or the skeleton's bone list changes (rests changed at
+## run time are read after [method invalidate_bones]). Poses go through
 ## [method set_bone_rotation] and [method set_bone_position], which refuse non-finite values,
 ## so no NaN ever reaches a bone.
 ## [br][br]Rigs: the animators read every bone frame from the rest pose, never assume one. Offsets
