@@ -39,8 +39,15 @@ const _DEGREES := "-180,180,0.1,radians_as_degrees"
 @export_group("Camera")
 ## A camera that follows the eyes (first person sees from the real head); optional.
 @export var camera: Camera3D
-## Where the eyes are relative to the head bone, in the model's space at rest (metres).
+## Where the eyes are relative to the head bone, in the model's space at rest (metres whatever
+## the skeleton's scale, −Z forward: turned with the rig's facing).
 @export var eye_offset := Vector3(0.0, 0.1, -0.09)
+## Whether the camera sits between the rig's eye bones where the head has them (children named
+## like eyes: [method UltraRigProportions.eye_bones]) rather than at [member eye_offset].
+@export var use_eye_bones := true:
+	set(value):
+		use_eye_bones = value
+		invalidate_bones()
 #endregion
 
 #region Bones
@@ -62,6 +69,16 @@ var _head := -1
 var _neck_rest_rotation := Quaternion.IDENTITY
 var _head_rest_rotation := Quaternion.IDENTITY
 var _head_rest_global_rotation_inverse := Quaternion.IDENTITY
+## From the head bone to the middle of its eye bones at rest, in the skeleton's space and
+## units; used when [member use_eye_bones] found eye bones.
+var _eye_bones_offset := Vector3.ZERO
+var _has_eye_bones := false
+## The model's UP and RIGHT in the neck's and the head's rest frames ([code]C⁻¹·UP[/code], C the
+## bone's global rest rotation in the model's space): a rotation about them on top of the rest
+## is the same rotation about the model's axes ([code]rest · C⁻¹ · R · C[/code]).
+var _neck_up := Vector3.UP
+var _neck_right := Vector3.RIGHT
+var _head_right := Vector3.RIGHT
 
 
 ## The thesis' neck curve: 100 % of the pitch at 0°, 50 % looking straight up (90°).
@@ -118,6 +135,20 @@ func _resolve_bones(skeleton: Skeleton3D) -> bool:
 	_head_rest_rotation = skeleton.get_bone_rest(_head).basis.get_rotation_quaternion()
 	var head_rest_global := skeleton.get_bone_global_rest(_head).basis.get_rotation_quaternion()
 	_head_rest_global_rotation_inverse = head_rest_global.inverse()
+	var neck_rest_global := skeleton.get_bone_global_rest(_neck).basis.get_rotation_quaternion()
+	var to_neck := (_facing_turn.inverse() * neck_rest_global).inverse()
+	_neck_up = to_neck * Vector3.UP
+	_neck_right = to_neck * Vector3.RIGHT
+	_head_right = (_facing_turn.inverse() * head_rest_global).inverse() * Vector3.RIGHT
+	var eyes := PackedInt32Array()
+	if use_eye_bones:
+		eyes = UltraRigProportions.eye_bones(skeleton, _head)
+	_has_eye_bones = not eyes.is_empty()
+	_eye_bones_offset = Vector3.ZERO
+	for eye in eyes:
+		_eye_bones_offset += skeleton.get_bone_global_rest(eye).origin / eyes.size()
+	if _has_eye_bones:
+		_eye_bones_offset -= skeleton.get_bone_global_rest(_head).origin
 	_slot_bones[Slot.NECK] = _neck
 	_slot_bones[Slot.HEAD] = _head
 	return true
@@ -134,10 +165,11 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	var head_curve := look_y_angle_head_influence_curve
 	var neck_pitch := pitch * (1.0 if neck_curve == null else neck_curve.sample(diff))
 	var head_pitch := pitch * (0.0 if head_curve == null else head_curve.sample(diff))
+	# UP and RIGHT are the model's, seen in each bone's rest frame (_neck_up, …).
 	## neck = Quaternion(UP, look.x) * Quaternion(RIGHT, neck pitch): pitch first, then yaw
-	var neck := Quaternion(Vector3.UP, look.x) * Quaternion(Vector3.RIGHT, neck_pitch)
+	var neck := Quaternion(_neck_up, look.x) * Quaternion(_neck_right, neck_pitch)
 	## head = Quaternion(RIGHT, head pitch): no yaw
-	var head := Quaternion(Vector3.RIGHT, head_pitch)
+	var head := Quaternion(_head_right, head_pitch)
 	# No NaN reaches a bone (a NaN curve value would give a NaN quaternion).
 	if neck.is_finite() and head.is_finite():
 		skeleton.set_bone_pose_rotation(_neck, (_neck_rest_rotation * neck).normalized())
@@ -145,7 +177,7 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	if camera != null and is_instance_valid(camera):
 		var eyes := eyes_transform(skeleton)
 		if eyes.is_finite():
-			camera.global_transform = skeleton.global_transform * eyes
+			camera.global_transform = (skeleton.global_transform * eyes).orthonormalized()
 
 
 ## Also publishes [constant UltraModelAnimator.Slot.EYES] ([method eyes_transform]).
@@ -156,13 +188,25 @@ func publish_slots() -> void:
 
 
 ## The eyes' transform in the skeleton's space: the head's rotation since rest applied to a view
-## that looks down −Z at rest, placed at [member eye_offset] from the head bone.
+## that looks along the rig's forward at rest, placed between the eye bones or at
+## [member eye_offset] (metres, in the model's space) from the head bone.
 func eyes_transform(skeleton: Skeleton3D) -> Transform3D:
 	if _head < 0:
 		return Transform3D.IDENTITY
 	var head := skeleton.get_bone_global_pose(_head)
+	## turn = the head's rotation since rest; view = turn · facing
 	var turn := head.basis.get_rotation_quaternion() * _head_rest_global_rotation_inverse
-	return Transform3D(Basis(turn), head.origin + turn * eye_offset)
+	var view := turn * _facing_turn
+	if _has_eye_bones:
+		## eyes = head + turn · (eye bones − head at rest)
+		return Transform3D(Basis(view), head.origin + turn * _eye_bones_offset)
+	## eyes = head + view · eye_offset (metres → the skeleton's units)
+	var offset := view * eye_offset
+	# units_per_metre(), inlined (1 unless the skeleton is scaled).
+	var scale_squared := skeleton.global_basis.x.length_squared()
+	if scale_squared != 1.0 and scale_squared > 1e-18 and is_finite(scale_squared):
+		offset /= sqrt(scale_squared)
+	return Transform3D(Basis(view), head.origin + offset)
 
 
 func _bone_names() -> Array[StringName]:

@@ -12,12 +12,18 @@ extends UltraModelAnimator
 ## core offset    = y_rot * Vector3(x, y + default_core_y_offset, z)
 ## spine bone i   = twist(spine_twist * twist_influence_i) * curl(spine_curl * curl_influence_i)
 ## [/codeblock]
-## Rotations apply on top of each bone's rest rotation; the offset is added to the core's rest
-## position (in the skeleton's space).
+## The rotations are about the model's axes (UP, RIGHT = +X, BACK = +Z of a body facing −Z),
+## whatever the bones' own frames: each bone's rotation is its rest turned by them
+## ([code]Q_global = R · Q_rest[/code], the spine's shares chained), so a bone rolled about its
+## own length in the rest keeps that roll. The offsets are in metres (turned by the yaw), added to
+## the core's rest position whatever the skeleton's scale. A rig whose rest faces [code]+Z[/code]
+## ([member UltraModelAnimator.facing]) is turned by the core to face [code]−Z[/code], the
+## model's forward.
 
 #region Pose
 @export_group("Pose")
-## Sideways offset of the core (metres, +X is the model's right), turned by [member core_yaw].
+## Sideways offset of the core (metres whatever the skeleton's scale, +X is the model's right),
+## turned by [member core_yaw].
 @export_range(-1.0, 1.0, 0.001, "or_less", "or_greater", "suffix:m") var core_x_offset := 0.0
 ## Vertical offset of the core (metres), added to [member default_core_y_offset].
 @export_range(-1.0, 1.0, 0.001, "or_less", "or_greater", "suffix:m") var core_y_offset := 0.0
@@ -79,11 +85,28 @@ extends UltraModelAnimator
 
 var _core := -1
 var _spine: PackedInt32Array = PackedInt32Array([-1, -1, -1])
+## The core's rest position in the skeleton's space, turned to face −Z.
 var _core_rest_position := Vector3.ZERO
+## The core's rest rotation in the model's space (the skeleton's, turned to face −Z).
 var _core_rest_rotation := Quaternion.IDENTITY
+## The core's parent's global rest (identity when the core is a root bone), inverted.
+var _core_parent_rest_inverse := Transform3D.IDENTITY
+var _core_parent_rest_rotation_inverse := Quaternion.IDENTITY
 var _spine_rest_rotations: Array[Quaternion] = [
 	Quaternion.IDENTITY, Quaternion.IDENTITY, Quaternion.IDENTITY
 ]
+## The model's UP and RIGHT in each spine bone's rest frame ([code]C⁻¹·UP[/code],
+## [code]C⁻¹·RIGHT[/code], C the bone's global rest rotation in the model's space): a rotation
+## about them on top of the rest is the same rotation about the model's axes
+## ([code]rest · C⁻¹ · R · C[/code]), whatever the bone's own frame.
+var _spine_up := PackedVector3Array([Vector3.UP, Vector3.UP, Vector3.UP])
+var _spine_right := PackedVector3Array([Vector3.RIGHT, Vector3.RIGHT, Vector3.RIGHT])
+## The model's UP, RIGHT and BACK in the frame of the core's parent, and the core's rest
+## rotation there: the core's local rotation is [code]P⁻¹ · R · C = (P⁻¹ R P) · (P⁻¹ C)[/code].
+var _core_up := Vector3.UP
+var _core_right := Vector3.RIGHT
+var _core_back := Vector3.BACK
+var _core_rest_in_parent := Quaternion.IDENTITY
 
 
 ## The core's rotation for [param yaw], [param tilt] and [param lean]:
@@ -124,11 +147,26 @@ func _resolve_bones(skeleton: Skeleton3D) -> bool:
 	_spine[2] = skeleton.find_bone(upper_spine_bone)
 	if _core < 0 or _spine.has(-1):
 		return false
-	var core_rest := skeleton.get_bone_rest(_core)
-	_core_rest_position = core_rest.origin
-	_core_rest_rotation = core_rest.basis.get_rotation_quaternion()
+	var turn_back := _facing_turn.inverse()
+	var core_rest := skeleton.get_bone_global_rest(_core)
+	_core_rest_position = turn_back * core_rest.origin
+	_core_rest_rotation = turn_back * core_rest.basis.get_rotation_quaternion()
+	_core_parent_rest_inverse = Transform3D.IDENTITY
+	var core_parent := skeleton.get_bone_parent(_core)
+	if core_parent >= 0:
+		_core_parent_rest_inverse = skeleton.get_bone_global_rest(core_parent).affine_inverse()
+	_core_parent_rest_rotation_inverse = _core_parent_rest_inverse.basis.get_rotation_quaternion()
 	for i in 3:
 		_spine_rest_rotations[i] = skeleton.get_bone_rest(_spine[i]).basis.get_rotation_quaternion()
+		var rest_global := skeleton.get_bone_global_rest(_spine[i]).basis.get_rotation_quaternion()
+		var to_bone := (turn_back * rest_global).inverse()
+		_spine_up[i] = to_bone * Vector3.UP
+		_spine_right[i] = to_bone * Vector3.RIGHT
+	var to_parent := _core_parent_rest_rotation_inverse
+	_core_up = to_parent * Vector3.UP
+	_core_right = to_parent * Vector3.RIGHT
+	_core_back = to_parent * Vector3.BACK
+	_core_rest_in_parent = to_parent * _core_rest_rotation
 	_slot_bones[Slot.PELVIS] = _core
 	_slot_bones[Slot.TORSO] = _spine[1]
 	_slot_bones[Slot.CHEST] = _spine[2]
@@ -157,28 +195,37 @@ func _animate(skeleton: Skeleton3D, _delta: float) -> void:
 	# The formulas of core_rotation(), core_offset() and spine_rotation(), inlined.
 	## y_rot = Quaternion(UP, core_yaw)
 	var y_rot := Quaternion(Vector3.UP, yaw)
-	## core offset = y_rot * Vector3(x, y + default_y, z)
-	var position := _core_rest_position + y_rot * Vector3(x, y, z)
+	## core offset = y_rot * Vector3(x, y + default_y, z), metres → the skeleton's units
+	var offset := y_rot * Vector3(x, y, z)
+	# units_per_metre(), inlined (1 unless the skeleton is scaled).
+	var scale_squared := skeleton.global_basis.x.length_squared()
+	if scale_squared != 1.0 and scale_squared > 1e-18 and is_finite(scale_squared):
+		offset /= sqrt(scale_squared)
+	var position := _core_parent_rest_inverse * (_core_rest_position + offset)
+	# The model's axes as seen in each bone's rest frame (_core_up, _spine_up, …): the same
+	# rotations whatever the rig's bone frames.
 	## core rotation = y_rot * (tilt_quat * lean_quat)
-	var rotation := y_rot * (Quaternion(Vector3.RIGHT, tilt) * Quaternion(Vector3.BACK, lean))
+	var rotation := (
+		Quaternion(_core_up, yaw) * (Quaternion(_core_right, tilt) * Quaternion(_core_back, lean))
+	)
 	## spine bone i = twist(spine_twist * twist_influence_i) * curl(spine_curl * curl_influence_i)
 	var lower := (
-		Quaternion(Vector3.UP, twist * lower_spine_twist_influence)
-		* Quaternion(Vector3.RIGHT, curl * lower_spine_curl_influence)
+		Quaternion(_spine_up[0], twist * lower_spine_twist_influence)
+		* Quaternion(_spine_right[0], curl * lower_spine_curl_influence)
 	)
 	var middle := (
-		Quaternion(Vector3.UP, twist * middle_spine_twist_influence)
-		* Quaternion(Vector3.RIGHT, curl * middle_spine_curl_influence)
+		Quaternion(_spine_up[1], twist * middle_spine_twist_influence)
+		* Quaternion(_spine_right[1], curl * middle_spine_curl_influence)
 	)
 	var upper := (
-		Quaternion(Vector3.UP, twist * upper_spine_twist_influence)
-		* Quaternion(Vector3.RIGHT, curl * upper_spine_curl_influence)
+		Quaternion(_spine_up[2], twist * upper_spine_twist_influence)
+		* Quaternion(_spine_right[2], curl * upper_spine_curl_influence)
 	)
 	# No NaN reaches a bone: everything checked before anything is set.
 	if not (position.is_finite() and (rotation * lower * middle * upper).is_finite()):
 		return
 	skeleton.set_bone_pose_position(_core, position)
-	skeleton.set_bone_pose_rotation(_core, (rotation * _core_rest_rotation).normalized())
+	skeleton.set_bone_pose_rotation(_core, (rotation * _core_rest_in_parent).normalized())
 	skeleton.set_bone_pose_rotation(_spine[0], (_spine_rest_rotations[0] * lower).normalized())
 	skeleton.set_bone_pose_rotation(_spine[1], (_spine_rest_rotations[1] * middle).normalized())
 	skeleton.set_bone_pose_rotation(_spine[2], (_spine_rest_rotations[2] * upper).normalized())
