@@ -110,23 +110,23 @@ func test_driven_hands_reach_their_targets_within_a_millimetre() -> void:
 	await _run(SETTLE_FRAMES)
 	assert_gt(_updates, 0, "the skeleton updated")
 	var body := entity.global_transform
-	assert_vector3_near(_world("Hand.L"), body * LEFT_HAND_LOCAL, MM, "left hand")
-	assert_vector3_near(_world("Hand.R"), body * RIGHT_HAND_LOCAL, MM, "right hand")
-	assert_vector3_near(_world("Foot.L"), body * LEFT_FOOT_LOCAL, MM, "left foot")
-	assert_vector3_near(_world("Foot.R"), body * RIGHT_FOOT_LOCAL, MM, "right foot")
+	assert_vector3_near(_world("LeftHand"), body * LEFT_HAND_LOCAL, MM, "left hand")
+	assert_vector3_near(_world("RightHand"), body * RIGHT_HAND_LOCAL, MM, "right hand")
+	assert_vector3_near(_world("LeftFoot"), body * LEFT_FOOT_LOCAL, MM, "left foot")
+	assert_vector3_near(_world("RightFoot"), body * RIGHT_FOOT_LOCAL, MM, "right foot")
 	assert_no_engine_errors()
 
 
 func test_core_offset_follows_the_channel() -> void:
 	_build(_pose_layer(), Vector3.ZERO, 0.0)
 	await _run(3)
-	var early := _world("Core")
+	var early := _world("Hips")
 	assert_lt(early.y, 1.0, "on its way down")
 	assert_gt(early.y, 1.0 + CORE_Y, "damped, not there yet")
 	await _run(SETTLE_FRAMES)
 	var channels := UltraAnimationChannels.for_node(entity)
 	assert_almost_eq(channels.core_y_offset, CORE_Y, 1e-5, "the channel arrived")
-	assert_vector3_near(_world("Core"), Vector3(CORE_X, 1.0 + CORE_Y, 0.0), MM, "the core")
+	assert_vector3_near(_world("Hips"), Vector3(CORE_X, 1.0 + CORE_Y, 0.0), MM, "the core")
 	assert_almost_eq(model.torso.core_y_offset, CORE_Y, 1e-5, "the torso animator got it")
 
 
@@ -134,12 +134,12 @@ func test_elbow_spin_channel_turns_the_elbow_about_the_arm() -> void:
 	var layer := _pose_layer()
 	_build(layer, Vector3.ZERO, 0.0)
 	await _run(SETTLE_FRAMES)
-	var straight := _world("Forearm.L")
+	var straight := _world("LeftLowerArm")
 	layer.left_elbow_y_rotation = _float_chain(deg_to_rad(90.0))
 	await _run(SETTLE_FRAMES)
 	assert_almost_eq(model.left_arm.joint_spin_angle, deg_to_rad(90.0), 1e-4, "spin applied")
-	assert_gt(_world("Forearm.L").distance_to(straight), 0.05, "the elbow moved")
-	assert_vector3_near(_world("Hand.L"), LEFT_HAND_LOCAL, MM, "the hand stays on its target")
+	assert_gt(_world("LeftLowerArm").distance_to(straight), 0.05, "the elbow moved")
+	assert_vector3_near(_world("LeftHand"), LEFT_HAND_LOCAL, MM, "the hand stays on its target")
 
 
 func test_body_yaw_turns_the_torso_and_look_angle_turns_the_head() -> void:

@@ -75,7 +75,7 @@ func test_mannequin_neck_and_head_follow_the_formula() -> void:
 		model.head.look_y_angle_head_influence_curve
 	)
 	var neck := UltraHeadAnimator.neck_rotation(model.head.look_angle.x, split.x)
-	var expected_neck := _rotation("UpperSpine") * neck
+	var expected_neck := _rotation("UpperChest") * neck
 	assert_quaternion_near(_rotation("Neck"), expected_neck, 1e-4, "neck")
 	var expected_head := expected_neck * Quaternion(Vector3.RIGHT, split.y)
 	assert_quaternion_near(_rotation("Head"), expected_head, 1e-4, "head")
@@ -84,7 +84,7 @@ func test_mannequin_neck_and_head_follow_the_formula() -> void:
 func test_yaw_goes_to_the_neck_only() -> void:
 	model.head.look_angle = Vector2(deg_to_rad(60.0), 0.0)
 	await advance(model)
-	var neck_local := _rotation("UpperSpine").inverse() * _rotation("Neck")
+	var neck_local := _rotation("UpperChest").inverse() * _rotation("Neck")
 	var head_local := _rotation("Neck").inverse() * _rotation("Head")
 	assert_quaternion_near(neck_local, Quaternion(Vector3.UP, deg_to_rad(60.0)), 1e-4)
 	assert_quaternion_near(head_local, Quaternion.IDENTITY, 1e-4)

@@ -27,7 +27,7 @@ func test_hand_lands_on_its_target_within_a_millimetre() -> void:
 	var target := Vector3(-0.35, 1.2, -0.3)
 	model.left_arm.target_position = target
 	await advance(model)
-	assert_vector3_near(_bone_origin("Hand.L"), target, MM)
+	assert_vector3_near(_bone_origin("LeftHand"), target, MM)
 
 
 func test_feet_land_on_their_targets_while_the_torso_moves() -> void:
@@ -42,8 +42,8 @@ func test_feet_land_on_their_targets_while_the_torso_moves() -> void:
 		model.left_leg.target_position = left
 		model.right_leg.target_position = right
 		await advance(model)
-		assert_vector3_near(_bone_origin("Foot.L"), left, MM, "left foot, pose %d" % i)
-		assert_vector3_near(_bone_origin("Foot.R"), right, MM, "right foot, pose %d" % i)
+		assert_vector3_near(_bone_origin("LeftFoot"), left, MM, "left foot, pose %d" % i)
+		assert_vector3_near(_bone_origin("RightFoot"), right, MM, "right foot, pose %d" % i)
 
 
 func test_random_hand_targets_are_reached_and_bone_lengths_kept() -> void:
@@ -52,7 +52,7 @@ func test_random_hand_targets_are_reached_and_bone_lengths_kept() -> void:
 	var lengths := model.right_arm.bone_lengths()
 	var missed := 0
 	for i in 100:
-		var shoulder := _bone_origin("UpperArm.R")
+		var shoulder := _bone_origin("RightUpperArm")
 		var direction := Vector3(
 			rng.randf_range(-1, 1), rng.randf_range(-1, 1), rng.randf_range(-1, 1)
 		)
@@ -62,10 +62,10 @@ func test_random_hand_targets_are_reached_and_bone_lengths_kept() -> void:
 		var target := shoulder + direction.normalized() * reach
 		model.right_arm.target_position = target
 		await advance(model)
-		if _bone_origin("Hand.R").distance_to(target) > MM:
+		if _bone_origin("RightHand").distance_to(target) > MM:
 			missed += 1
-		var upper := _bone_origin("Forearm.R").distance_to(_bone_origin("UpperArm.R"))
-		var lower := _bone_origin("Hand.R").distance_to(_bone_origin("Forearm.R"))
+		var upper := _bone_origin("RightLowerArm").distance_to(_bone_origin("RightUpperArm"))
+		var lower := _bone_origin("RightHand").distance_to(_bone_origin("RightLowerArm"))
 		assert_almost_eq(upper, lengths.x, 1e-4, "upper arm length")
 		assert_almost_eq(lower, lengths.y, 1e-4, "forearm length")
 	assert_eq(missed, 0, "every reachable hand target reached")
@@ -75,7 +75,7 @@ func test_knee_bends_forward_when_the_pelvis_drops() -> void:
 	model.torso.core_y_offset = -0.25
 	model.left_leg.target_position = Vector3(-0.1, 0.08, 0.0)
 	await advance(model)
-	var knee := _bone_origin("Shin.L")
+	var knee := _bone_origin("LeftLowerLeg")
 	assert_lt(knee.z, -0.1, "knee in front of the hip and ankle")
 
 
@@ -84,18 +84,18 @@ func test_knee_follows_the_torso_yaw() -> void:
 	model.torso.core_yaw = deg_to_rad(90.0)
 	model.left_leg.target_position = Vector3(-0.1, 0.08, 0.0)
 	await advance(model)
-	var knee := _bone_origin("Shin.L") - _bone_origin("Thigh.L")
+	var knee := _bone_origin("LeftLowerLeg") - _bone_origin("LeftUpperLeg")
 	assert_lt(knee.x, -0.1, "turned 90° left, the knee points to −X")
 
 
 func test_unreachable_target_stretches_the_arm_toward_it() -> void:
-	var shoulder := _bone_origin("UpperArm.L")
+	var shoulder := _bone_origin("LeftUpperArm")
 	var target := shoulder + Vector3(0, 0, -3.0)
 	model.left_arm.target_position = target
 	await advance(model)
 	var lengths := model.left_arm.bone_lengths()
 	var expected := shoulder + Vector3(0, 0, -1) * (lengths.x + lengths.y)
-	assert_vector3_near(_bone_origin("Hand.L"), expected, MM)
+	assert_vector3_near(_bone_origin("LeftHand"), expected, MM)
 	assert_false(model.left_arm.pose.reached)
 
 
@@ -106,35 +106,35 @@ func test_target_node_overrides_the_target_position() -> void:
 	marker.global_position = Vector3(5.3, 1.1, 1.7)
 	model.right_arm.target_node = marker
 	await advance(model)
-	var hand := skeleton.global_transform * _bone_origin("Hand.R")
+	var hand := skeleton.global_transform * _bone_origin("RightHand")
 	assert_vector3_near(hand, marker.global_position, MM)
 
 
 func test_global_end_mode_keeps_the_foot_level_whatever_the_shin_does() -> void:
-	var rest := skeleton.get_bone_global_rest(skeleton.find_bone("Foot.L"))
+	var rest := skeleton.get_bone_global_rest(skeleton.find_bone("LeftFoot"))
 	model.left_leg.end_rotation_mode = UltraLimbIK.EndMode.GLOBAL
 	model.left_leg.end_rotation = Vector3.ZERO
 	model.torso.core_y_offset = -0.3
 	model.left_leg.target_position = Vector3(-0.1, 0.2, -0.2)
 	await advance(model)
-	assert_quaternion_near(_bone_rotation("Foot.L"), rest.basis.get_rotation_quaternion(), 1e-4)
+	assert_quaternion_near(_bone_rotation("LeftFoot"), rest.basis.get_rotation_quaternion(), 1e-4)
 	var yaw := Vector3(0, deg_to_rad(30.0), 0)
 	model.left_leg.end_rotation = yaw
 	await advance(model)
 	var expected := Quaternion.from_euler(yaw) * rest.basis.get_rotation_quaternion()
-	assert_quaternion_near(_bone_rotation("Foot.L"), expected, 1e-4)
+	assert_quaternion_near(_bone_rotation("LeftFoot"), expected, 1e-4)
 
 
 func test_local_end_mode_rotates_the_hand_on_top_of_the_forearm() -> void:
-	var hand := skeleton.find_bone("Hand.L")
+	var hand := skeleton.find_bone("LeftHand")
 	model.left_arm.end_rotation_mode = UltraLimbIK.EndMode.LOCAL
 	model.left_arm.end_rotation = Vector3(0.4, 0, 0)
 	model.left_arm.target_position = Vector3(-0.4, 1.1, -0.3)
 	await advance(model)
-	var forearm := _bone_rotation("Forearm.L")
+	var forearm := _bone_rotation("LeftLowerArm")
 	var rest_local := skeleton.get_bone_rest(hand).basis.get_rotation_quaternion()
 	var expected := forearm * rest_local * Quaternion.from_euler(Vector3(0.4, 0, 0))
-	assert_quaternion_near(_bone_rotation("Hand.L"), expected, 1e-4)
+	assert_quaternion_near(_bone_rotation("LeftHand"), expected, 1e-4)
 
 
 func test_nan_parameters_never_reach_a_bone() -> void:
@@ -172,7 +172,7 @@ func test_missing_bones_leave_the_skeleton_alone_and_warn() -> void:
 	model.left_arm.upper_bone = &"NoSuchBone"
 	model.left_arm.target_position = Vector3(-0.3, 1.6, -0.4)
 	await advance(model)
-	var rest := skeleton.get_bone_global_rest(skeleton.find_bone("Hand.L")).origin
-	assert_vector3_near(_bone_origin("Hand.L"), rest, 1e-5, "left arm stays at rest")
+	var rest := skeleton.get_bone_global_rest(skeleton.find_bone("LeftHand")).origin
+	assert_vector3_near(_bone_origin("LeftHand"), rest, 1e-5, "left arm stays at rest")
 	var warnings := model.left_arm._get_configuration_warnings()
 	assert_eq(warnings.size(), 1)

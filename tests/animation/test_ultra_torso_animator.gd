@@ -97,14 +97,14 @@ func test_mannequin_core_and_spine_follow_the_formula() -> void:
 			torso.default_core_y_offset,
 			torso.core_yaw
 		)
-		var expected := Transform3D(Basis(core_rotation), _rest("Core").origin + offset)
-		assert_transform_near(bone_pose(skeleton, "Core"), expected, EPS, 1e-4, "Core %s" % p)
+		var expected := Transform3D(Basis(core_rotation), _rest("Hips").origin + offset)
+		assert_transform_near(bone_pose(skeleton, "Hips"), expected, EPS, 1e-4, "Core %s" % p)
 		var influences: Array[Vector2] = [
 			Vector2(torso.lower_spine_twist_influence, torso.lower_spine_curl_influence),
 			Vector2(torso.middle_spine_twist_influence, torso.middle_spine_curl_influence),
 			Vector2(torso.upper_spine_twist_influence, torso.upper_spine_curl_influence),
 		]
-		var names: Array[String] = ["LowerSpine", "MiddleSpine", "UpperSpine"]
+		var names: Array[String] = ["Spine", "Chest", "UpperChest"]
 		for i in 3:
 			var local := UltraTorsoAnimator.spine_rotation(
 				torso.spine_twist * influences[i].x, torso.spine_curl * influences[i].y
@@ -134,7 +134,7 @@ func test_torso_slots_are_published() -> void:
 	var pelvis := (
 		model.slot_transforms.get(UltraModelAnimator.Slot.PELVIS, Transform3D()) as Transform3D
 	)
-	assert_vector3_near(pelvis.origin, _rest("Core").origin + Vector3(0, -0.12, 0), EPS)
+	assert_vector3_near(pelvis.origin, _rest("Hips").origin + Vector3(0, -0.12, 0), EPS)
 	assert_true(model.slot_transforms.has(UltraModelAnimator.Slot.CHEST))
 
 
@@ -143,6 +143,6 @@ func test_non_finite_parameters_leave_valid_bones() -> void:
 	model.torso.core_y_offset = INF
 	model.torso.spine_curl = -INF
 	await advance(model)
-	for bone_name: String in ["Core", "LowerSpine", "MiddleSpine", "UpperSpine"]:
+	for bone_name: String in ["Hips", "Spine", "Chest", "UpperChest"]:
 		assert_true(bone_pose(skeleton, bone_name).is_finite(), bone_name)
 	assert_no_engine_errors()

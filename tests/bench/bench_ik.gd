@@ -122,9 +122,9 @@ func _bench_limb_update(native: bool, report: bool) -> float:
 			var ik := TwoBoneIK3D.new()
 			skeleton.add_child(ik)
 			ik.setting_count = 1
-			ik.set_root_bone_name(0, "UpperArm.L")
-			ik.set_middle_bone_name(0, "Forearm.L")
-			ik.set_end_bone_name(0, "Hand.L")
+			ik.set_root_bone_name(0, "LeftUpperArm")
+			ik.set_middle_bone_name(0, "LeftLowerArm")
+			ik.set_end_bone_name(0, "LeftHand")
 			ik.set_target_node(0, ik.get_path_to(target))
 			ik.set_pole_node(0, ik.get_path_to(pole))
 			last = ik
@@ -141,7 +141,7 @@ func _bench_limb_update(native: bool, report: bool) -> float:
 				func() -> void:
 					var hand := (
 						skeleton.global_transform
-						* (skeleton.get_bone_global_pose(skeleton.find_bone("Hand.L")).origin)
+						* (skeleton.get_bone_global_pose(skeleton.find_bone("LeftHand")).origin)
 					)
 					max_miss = maxf(max_miss, hand.distance_to(target.global_position))
 			)

@@ -89,9 +89,9 @@ func floor_under(at: Vector3) -> float:
 func _capture_extremities(skeleton: Skeleton3D) -> void:
 	skeleton_updates += 1
 	for i in 2:
-		var bone := skeleton.find_bone("Foot.L" if i == 0 else "Foot.R")
+		var bone := skeleton.find_bone("LeftFoot" if i == 0 else "RightFoot")
 		feet[i] = skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin
-		bone = skeleton.find_bone("Hand.L" if i == 0 else "Hand.R")
+		bone = skeleton.find_bone("LeftHand" if i == 0 else "RightHand")
 		hands[i] = skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin
 
 

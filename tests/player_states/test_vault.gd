@@ -103,10 +103,10 @@ func _vault_over(box: StaticBody3D, after_frames: int) -> Vector3:
 
 func _capture_legs(skeleton: Skeleton3D) -> void:
 	leg_points.clear()
-	for side: String in ["L", "R"]:
+	for side: String in ["Left", "Right"]:
 		var chain: Array[Vector3] = []
-		for bone_name: String in ["Thigh.", "Shin.", "Foot."]:
-			var bone := skeleton.find_bone(bone_name + side)
+		for bone_name: String in ["UpperLeg", "LowerLeg", "Foot"]:
+			var bone := skeleton.find_bone(side + bone_name)
 			chain.append(skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin)
 		for k in 2:
 			for step in 9:

@@ -41,12 +41,12 @@ func after_each() -> void:
 func _capture() -> void:
 	var skeleton := model.skeleton
 	left_ankle_y = (
-		(skeleton.global_transform * skeleton.get_bone_global_pose(skeleton.find_bone("Foot.L")))
+		(skeleton.global_transform * skeleton.get_bone_global_pose(skeleton.find_bone("LeftFoot")))
 		. origin
 		. y
 	)
 	right_ankle_y = (
-		(skeleton.global_transform * skeleton.get_bone_global_pose(skeleton.find_bone("Foot.R")))
+		(skeleton.global_transform * skeleton.get_bone_global_pose(skeleton.find_bone("RightFoot")))
 		. origin
 		. y
 	)

@@ -196,7 +196,7 @@ func _assert_on_edge(top: float, message: String) -> void:
 func _capture_hands() -> void:
 	var skeleton := player.player_model.skeleton
 	for i in 2:
-		var bone := skeleton.find_bone("Hand.L" if i == 0 else "Hand.R")
+		var bone := skeleton.find_bone("LeftHand" if i == 0 else "RightHand")
 		hands[i] = skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin
 
 

@@ -144,7 +144,7 @@ func _explanation() -> String:
 		. join(
 			[
 				"Tutorial 04 — Torso and head animators",
-				"UltraTorsoAnimator poses Core and the three spine bones:",
+				"UltraTorsoAnimator poses the core (Hips) and the three spine bones:",
 				"   y_rot = Quaternion(UP, core_yaw)",
 				"   core rotation = y_rot * (tilt * lean)",
 				"   core offset = y_rot * (x, y + default_y, z)",

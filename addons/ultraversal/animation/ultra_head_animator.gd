@@ -110,8 +110,8 @@ func current_torso_bend() -> float:
 
 
 func _resolve_bones(skeleton: Skeleton3D) -> bool:
-	_neck = skeleton.find_bone(neck_bone)
-	_head = skeleton.find_bone(head_bone)
+	_neck = find_mapped_bone(skeleton, neck_bone)
+	_head = find_mapped_bone(skeleton, head_bone)
 	if _neck < 0 or _head < 0:
 		return false
 	_neck_rest_rotation = skeleton.get_bone_rest(_neck).basis.get_rotation_quaternion()

@@ -28,10 +28,10 @@ enum Limb {
 const UltraLimbIK := preload("res://addons/ultraversal/ik/ultra_limb_ik.gd")
 const UltraLimbPose := preload("res://addons/ultraversal/ik/ultra_limb_pose.gd")
 const _DEFAULT_BONES := [
-	[&"UpperArm.L", &"Forearm.L", &"Hand.L"],
-	[&"UpperArm.R", &"Forearm.R", &"Hand.R"],
-	[&"Thigh.L", &"Shin.L", &"Foot.L"],
-	[&"Thigh.R", &"Shin.R", &"Foot.R"],
+	[&"LeftUpperArm", &"LeftLowerArm", &"LeftHand"],
+	[&"RightUpperArm", &"RightLowerArm", &"RightHand"],
+	[&"LeftUpperLeg", &"LeftLowerLeg", &"LeftFoot"],
+	[&"RightUpperLeg", &"RightLowerLeg", &"RightFoot"],
 ]
 const _SLOTS := [
 	[Slot.UPPER_ARM_L, Slot.FOREARM_L, Slot.HAND_L],
@@ -40,7 +40,8 @@ const _SLOTS := [
 	[Slot.THIGH_R, Slot.SHIN_R, Slot.FOOT_R],
 ]
 
-## Which limb this is. Setting it sets the three bone names to the mannequin's.
+## Which limb this is. Setting it sets the three bone names to Godot's humanoid ones
+## ([SkeletonProfileHumanoid]: [code]LeftUpperArm[/code], [code]LeftLowerArm[/code], …).
 @export var limb := Limb.LEFT_ARM:
 	set(value):
 		limb = value
@@ -88,17 +89,17 @@ var end_rotation := Vector3.ZERO:
 #region Bones
 @export_group("Bones")
 ## The first bone of the limb (upper arm, thigh).
-@export var upper_bone: StringName = &"UpperArm.L":
+@export var upper_bone: StringName = &"LeftUpperArm":
 	set(value):
 		upper_bone = value
 		invalidate_bones()
 ## The middle bone (forearm, shin).
-@export var lower_bone: StringName = &"Forearm.L":
+@export var lower_bone: StringName = &"LeftLowerArm":
 	set(value):
 		lower_bone = value
 		invalidate_bones()
 ## The end bone (hand, foot).
-@export var end_bone: StringName = &"Hand.L":
+@export var end_bone: StringName = &"LeftHand":
 	set(value):
 		end_bone = value
 		invalidate_bones()
@@ -136,9 +137,9 @@ func current_target(skeleton: Skeleton3D) -> Vector3:
 
 
 func _resolve_bones(skeleton: Skeleton3D) -> bool:
-	_upper = skeleton.find_bone(upper_bone)
-	_lower = skeleton.find_bone(lower_bone)
-	_end = skeleton.find_bone(end_bone)
+	_upper = find_mapped_bone(skeleton, upper_bone)
+	_lower = find_mapped_bone(skeleton, lower_bone)
+	_end = find_mapped_bone(skeleton, end_bone)
 	if _upper < 0 or _lower < 0 or _end < 0:
 		return false
 	if skeleton.get_bone_parent(_lower) != _upper or skeleton.get_bone_parent(_end) != _lower:

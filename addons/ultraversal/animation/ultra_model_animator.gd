@@ -34,6 +34,18 @@ enum Slot {
 	FOOT_R,
 }
 
+## Maps the bone name exports (Godot's humanoid names, [SkeletonProfileHumanoid]) to the
+## skeleton's own names; none: the exports are the skeleton's names. A name the map leaves empty
+## or its profile lacks is looked up as it is. [UltraPlayerModel] sets it on all its animators.
+@export var bone_map: BoneMap:
+	set(value):
+		if bone_map != null and bone_map.bone_map_updated.is_connected(invalidate_bones):
+			bone_map.bone_map_updated.disconnect(invalidate_bones)
+		bone_map = value
+		if bone_map != null:
+			bone_map.bone_map_updated.connect(invalidate_bones)
+		invalidate_bones()
+
 ## The transform of every slot this animator moves, in the skeleton's space, as of the last
 ## [method publish_slots]. Keys are [enum Slot] values.
 var slot_transforms: Dictionary[int, Transform3D] = {}
@@ -112,12 +124,30 @@ static func finite_or(value: float, fallback: float = 0.0) -> float:
 	return value if is_finite(value) else fallback
 
 
+## The skeleton's name for [param bone_name]: what [member bone_map] maps it to, or the name
+## itself when there is no map, the map's profile has no such bone or leaves it unmapped.
+func mapped_bone_name(bone_name: StringName) -> StringName:
+	if bone_map == null or bone_map.profile == null or bone_map.profile.find_bone(bone_name) < 0:
+		return bone_name
+	var mapped := bone_map.get_skeleton_bone_name(bone_name)
+	return bone_name if mapped.is_empty() else mapped
+
+
+## The index in [param skeleton] of the bone [param bone_name] names (through
+## [member bone_map]); −1 when the skeleton has none.
+func find_mapped_bone(skeleton: Skeleton3D, bone_name: StringName) -> int:
+	return skeleton.find_bone(mapped_bone_name(bone_name))
+
+
 ## The names of the bones this animator needs that [param skeleton] lacks.
 func _missing_bones(skeleton: Skeleton3D, names: Array[StringName]) -> PackedStringArray:
 	var missing := PackedStringArray()
 	for bone_name in names:
-		if skeleton.find_bone(bone_name) < 0:
-			missing.append(str(bone_name))
+		var mapped := mapped_bone_name(bone_name)
+		if skeleton.find_bone(mapped) < 0:
+			missing.append(
+				str(bone_name) if mapped == bone_name else "%s (→ %s)" % [bone_name, mapped]
+			)
 	return missing
 
 

@@ -2,7 +2,8 @@
 @icon("res://addons/ultraversal/icons/animator.svg")
 class_name UltraTorsoAnimator
 extends UltraModelAnimator
-## Poses the pelvis ([code]Core[/code]) and the three spine bones from eight parameters [2.4.1].
+## Poses the pelvis (the core, bone [code]Hips[/code]) and the three spine bones from eight
+## parameters [2.4.1].
 ##
 ## The core moves by an offset and rotates by yaw, tilt and lean; the spine twists and curls,
 ## each spine bone taking its share (influence) of the twist and the curl:
@@ -56,22 +57,22 @@ extends UltraModelAnimator
 #region Bones
 @export_group("Bones")
 ## The pelvis, root of the torso: moved by the offsets, rotated by yaw, tilt and lean.
-@export var core_bone: StringName = &"Core":
+@export var core_bone: StringName = &"Hips":
 	set(value):
 		core_bone = value
 		invalidate_bones()
-## The lowest spine bone.
-@export var lower_spine_bone: StringName = &"LowerSpine":
+## The lowest spine bone (the thesis' LowerSpine).
+@export var lower_spine_bone: StringName = &"Spine":
 	set(value):
 		lower_spine_bone = value
 		invalidate_bones()
-## The middle spine bone.
-@export var middle_spine_bone: StringName = &"MiddleSpine":
+## The middle spine bone (the thesis' MiddleSpine).
+@export var middle_spine_bone: StringName = &"Chest":
 	set(value):
 		middle_spine_bone = value
 		invalidate_bones()
-## The top spine bone (the chest).
-@export var upper_spine_bone: StringName = &"UpperSpine":
+## The top spine bone (the thesis' UpperSpine).
+@export var upper_spine_bone: StringName = &"UpperChest":
 	set(value):
 		upper_spine_bone = value
 		invalidate_bones()
@@ -118,10 +119,10 @@ func torso_bend() -> float:
 
 
 func _resolve_bones(skeleton: Skeleton3D) -> bool:
-	_core = skeleton.find_bone(core_bone)
-	_spine[0] = skeleton.find_bone(lower_spine_bone)
-	_spine[1] = skeleton.find_bone(middle_spine_bone)
-	_spine[2] = skeleton.find_bone(upper_spine_bone)
+	_core = find_mapped_bone(skeleton, core_bone)
+	_spine[0] = find_mapped_bone(skeleton, lower_spine_bone)
+	_spine[1] = find_mapped_bone(skeleton, middle_spine_bone)
+	_spine[2] = find_mapped_bone(skeleton, upper_spine_bone)
 	if _core < 0 or _spine.has(-1):
 		return false
 	var core_rest := skeleton.get_bone_rest(_core)

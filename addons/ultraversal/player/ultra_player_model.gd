@@ -47,6 +47,13 @@ const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entit
 @export var left_leg: UltraLimbAnimator
 ## The right leg's IK.
 @export var right_leg: UltraLimbAnimator
+## Maps Godot's humanoid bone names (what the animators' bone exports name) to this skeleton's
+## own: set on every animator above when it changes and when the model enters the tree (none:
+## each animator keeps its own). [UltraBoneGuesser] makes one from a skeleton's names.
+@export var bone_map: BoneMap:
+	set(value):
+		bone_map = value
+		_share_bone_map(true)
 
 @export_group("Animation Channels")
 ## Whether the channels are applied to the animators every frame (off: the animators keep what
@@ -91,6 +98,7 @@ var _watched_driven := false
 func _enter_tree() -> void:
 	_source_resolved = false
 	_connect_skeleton()
+	_share_bone_map(false)
 
 
 func _exit_tree() -> void:
@@ -297,6 +305,15 @@ func _read_owner_body() -> void:
 		if look is Vector2:
 			var world_look: Vector2 = look
 			look_angle = Vector2(wrapf(world_look.x - body_yaw, -PI, PI), world_look.y)
+
+
+## Gives [member bone_map] to every animator; [param even_none]: also when it is none.
+func _share_bone_map(even_none: bool) -> void:
+	if bone_map == null and not even_none:
+		return
+	for animator in animators():
+		if animator.bone_map != bone_map:
+			animator.bone_map = bone_map
 
 
 func _connect_skeleton() -> void:
