@@ -87,6 +87,9 @@ func _show_preview(frame: UltraReplayFrame) -> void:
 				)
 			)
 		root.add_child(_preview)
+	_preview.bone_names = (
+		_timeline.replay.bone_names if _timeline.replay != null else PackedStringArray()
+	)
 	_preview.show_frame(frame)
 
 

@@ -10,6 +10,9 @@ const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_
 
 ## The model the pose is shown on (a scene with a Skeleton3D).
 var model_scene: PackedScene
+## The replay's bone names: each recorded pose goes to the model's bone of that name (empty: by
+## bone index).
+var bone_names := PackedStringArray()
 
 var _model: Node3D
 var _modifier: UltraReplayPoseModifier
@@ -42,6 +45,7 @@ func show_frame(frame: UltraReplayFrame) -> void:
 		)
 		_model.global_transform = frame.model_transform * skeleton_in_model.affine_inverse()
 	if _modifier != null:
+		_modifier.bone_names = bone_names
 		_modifier.frame = frame
 	_draw_casts(frame)
 

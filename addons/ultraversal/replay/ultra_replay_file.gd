@@ -24,6 +24,7 @@ extends RefCounted
 ## in its debug data may still be of any type, so its readers use UltraReplayData's getters.
 
 const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
+const UltraReplayBoneNames := preload("res://addons/ultraversal/replay/ultra_replay_bone_names.gd")
 const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
 const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 
@@ -251,6 +252,8 @@ static func _apply_header(data: Variant, replay: UltraReplay) -> String:
 		if not bone_name is String:
 			return "corrupt header (a bone name is not text)"
 		replay.bone_names.append(bone_name as String)
+	# A file recorded before the mannequin's bones took Godot's humanoid names.
+	replay.bone_names = UltraReplayBoneNames.upgraded(replay.bone_names)
 	var metadata: Variant = header.get("metadata", {})
 	replay.metadata = UltraReplayData.dictionary(UltraReplayData.bounded(metadata))
 	return ""

@@ -123,5 +123,6 @@ func _show() -> void:
 	if shown == null:
 		return
 	if player != null:
+		player.bone_names = replay.bone_names
 		player.show_frame(shown)
 	frame_shown.emit(current_frame, shown)

@@ -10,6 +10,7 @@ extends Node3D
 ## own modifiers (the
 ## procedural animators) are switched off so the recorded pose is what you see.
 
+const UltraReplayBoneNames := preload("res://addons/ultraversal/replay/ultra_replay_bone_names.gd")
 const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 
 ## The skeleton the recorded poses are written to.
@@ -20,6 +21,9 @@ const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_
 
 ## The last frame shown ([code]null[/code] before the first).
 var frame: UltraReplayFrame
+## The recorded skeleton's bone names (the replay's): each recorded pose goes to the bone of
+## that name. Empty: by bone index, when the counts match.
+var bone_names := PackedStringArray()
 
 
 func _ready() -> void:
@@ -37,26 +41,21 @@ func silence_modifiers() -> void:
 			modifier.active = false
 
 
-## Poses the model as [param shown]: body position and every bone's local pose. Frames without
-## model data, with a bone count that does not match the skeleton, or with a number that is not
-## finite (a bone never gets a NaN), move nothing.
+## Poses the model as [param shown]: body position and every bone's local pose (by
+## [member bone_names]). Frames without model data, with a bone count that does not match the
+## names (or the skeleton, without names), or with a number that is not finite (a bone never
+## gets a NaN), move nothing.
 func show_frame(shown: UltraReplayFrame) -> bool:
 	if shown == null or not shown.has_model or skeleton == null:
 		return false
-	if shown.bone_poses.size() != skeleton.get_bone_count():
+	var bones := UltraReplayBoneNames.skeleton_bones(bone_names, skeleton)
+	if not UltraReplayBoneNames.fits(shown, bones) or not shown.model_transform.is_finite():
 		return false
-	if not shown.model_transform.is_finite():
-		return false
-	for pose in shown.bone_poses:
-		if not pose.is_finite():
-			return false
 	frame = shown
 	# Place this node so that the skeleton stands (and faces) where the recorded one did.
 	var skeleton_in_player := global_transform.affine_inverse() * skeleton.global_transform
 	global_transform = shown.model_transform * skeleton_in_player.affine_inverse()
-	for i in shown.bone_poses.size():
-		skeleton.set_bone_pose(i, shown.bone_poses[i])
-	return true
+	return UltraReplayBoneNames.apply(shown, skeleton, bones)
 
 
 func _get_configuration_warnings() -> PackedStringArray:
