@@ -6,6 +6,7 @@
 #   make soak    ten minutes of seeded random play on the course: errors, NaN, falls, memory
 #   make editor  open the project in the Godot editor (under Xvfb where there is no display)
 #   make package the Asset Library downloads and listings in out/package/ (docs/PACKAGING.md)
+#   make make-player SCENE=character.tscn   a player scene from your character (docs/USING.md)
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
@@ -25,10 +26,10 @@ RUNNER ?= auto
 RUNNER_BASE := tests/framework/selected/project_test_base.gd
 
 .PHONY: FORCE help setup godot test format format-check lint unit play-check play bench shots soak \
-	replay-check editor editor-shot clean package package-check asset-library-branch
+	replay-check make-player editor editor-shot clean package package-check asset-library-branch
 
 help:
-	@sed -n '2,8p' Makefile | sed 's/^# *//'
+	@sed -n '2,9p' Makefile | sed 's/^# *//'
 
 ## Set-up -------------------------------------------------------------------
 $(VENV)/.installed: requirements.txt
@@ -148,6 +149,13 @@ editor-shot: setup
 	ULTRAVERSAL_EDITOR_SHOT_SCENE=$(SCENE) ULTRAVERSAL_EDITOR_SHOT_FRAME=$(FRAME) \
 		$(GODOT_SH) --gfx --path . --editor --rendering-driver opengl3 --script res://tools/editor_shot.gd \
 		2>&1 | grep -E 'ultraversal|ERROR' | grep -v 'at exit' || true
+
+# A player from a scene holding a Skeleton3D: <name>_player.tscn beside it, the bones guessed
+# and those it could not (docs/USING.md §5); a non-zero exit when nothing was written.
+make-player: setup
+	@[ -n "$(SCENE)" ] || { echo "usage: make make-player SCENE=path/to/character.tscn"; exit 2; }
+	@$(GODOT_SH) --headless --path . -s res://tools/make_player.gd -- "$(abspath $(SCENE))" 2>&1 \
+		| grep -Ev '^(Godot Engine|$$)'; exit $${PIPESTATUS[0]}
 
 # A replay file's summary, or a one-line error and a non-zero exit for a bad one.
 replay-check: setup

@@ -4,24 +4,24 @@ extends AnimTest
 
 ## The mannequin's bones named as Mixamo names them, in bone order.
 const MIXAMO_NAMES: Array[String] = [
-	"mixamorig:Hips",
-	"mixamorig:Spine",
-	"mixamorig:Spine1",
-	"mixamorig:Spine2",
-	"mixamorig:Neck",
-	"mixamorig:Head",
-	"mixamorig:LeftArm",
-	"mixamorig:LeftForeArm",
-	"mixamorig:LeftHand",
-	"mixamorig:LeftUpLeg",
-	"mixamorig:LeftLeg",
-	"mixamorig:LeftFoot",
-	"mixamorig:RightArm",
-	"mixamorig:RightForeArm",
-	"mixamorig:RightHand",
-	"mixamorig:RightUpLeg",
-	"mixamorig:RightLeg",
-	"mixamorig:RightFoot",
+	"mixamorig_Hips",
+	"mixamorig_Spine",
+	"mixamorig_Spine1",
+	"mixamorig_Spine2",
+	"mixamorig_Neck",
+	"mixamorig_Head",
+	"mixamorig_LeftArm",
+	"mixamorig_LeftForeArm",
+	"mixamorig_LeftHand",
+	"mixamorig_LeftUpLeg",
+	"mixamorig_LeftLeg",
+	"mixamorig_LeftFoot",
+	"mixamorig_RightArm",
+	"mixamorig_RightForeArm",
+	"mixamorig_RightHand",
+	"mixamorig_RightUpLeg",
+	"mixamorig_RightLeg",
+	"mixamorig_RightFoot",
 ]
 const MM := 0.001
 
@@ -76,7 +76,7 @@ func test_a_guessed_bone_map_poses_the_renamed_skeleton_as_the_mannequin() -> vo
 		var got := bone_pose(other.skeleton, MIXAMO_NAMES[bone])
 		assert_transform_near(got, expected, 1e-5, 1e-4, MIXAMO_NAMES[bone])
 	assert_vector3_near(
-		bone_pose(other.skeleton, "mixamorig:LeftHand").origin, Vector3(-0.35, 1.2, -0.3), MM
+		bone_pose(other.skeleton, "mixamorig_LeftHand").origin, Vector3(-0.35, 1.2, -0.3), MM
 	)
 
 
@@ -86,12 +86,12 @@ func test_an_animator_without_a_map_leaves_its_bones_alone_and_warns() -> void:
 	other.head.bone_map = bone_map
 	_pose(other)
 	await advance(other)
-	var hand := other.skeleton.find_bone("mixamorig:LeftHand")
+	var hand := other.skeleton.find_bone("mixamorig_LeftHand")
 	var rest := other.skeleton.get_bone_global_rest(hand).origin
-	assert_vector3_near(bone_pose(other.skeleton, "mixamorig:LeftHand").origin, rest, 1e-5)
-	var head := other.skeleton.find_bone("mixamorig:Head")
+	assert_vector3_near(bone_pose(other.skeleton, "mixamorig_LeftHand").origin, rest, 1e-5)
+	var head := other.skeleton.find_bone("mixamorig_Head")
 	assert_ne(
-		bone_pose(other.skeleton, "mixamorig:Head").basis,
+		bone_pose(other.skeleton, "mixamorig_Head").basis,
 		other.skeleton.get_bone_global_rest(head).basis,
 		"the head animator found its bones through its own map"
 	)
@@ -102,17 +102,17 @@ func test_an_animator_without_a_map_leaves_its_bones_alone_and_warns() -> void:
 	other.bone_map = bone_map
 	await advance(other)
 	assert_vector3_near(
-		bone_pose(other.skeleton, "mixamorig:LeftHand").origin, Vector3(-0.35, 1.2, -0.3), MM
+		bone_pose(other.skeleton, "mixamorig_LeftHand").origin, Vector3(-0.35, 1.2, -0.3), MM
 	)
 
 
 func test_a_map_naming_a_bone_the_skeleton_lacks_is_named_in_the_warning() -> void:
 	var bone_map := UltraBoneGuesser.guess(other.skeleton).to_bone_map()
-	bone_map.set_skeleton_bone_name(&"LeftHand", &"mixamorig:LeftWrist")
+	bone_map.set_skeleton_bone_name(&"LeftHand", &"mixamorig_LeftWrist")
 	other.bone_map = bone_map
 	var warnings := other.left_arm._get_configuration_warnings()
 	assert_eq(warnings.size(), 1)
-	assert_string_contains(warnings[0], "LeftHand (→ mixamorig:LeftWrist)")
+	assert_string_contains(warnings[0], "LeftHand (→ mixamorig_LeftWrist)")
 	assert_eq(Array(other.right_arm._get_configuration_warnings()), [], "control: right arm")
 
 
@@ -122,11 +122,11 @@ func test_editing_the_map_is_seen_at_the_next_update() -> void:
 	var target := Vector3(0.0, 1.25, -0.35)
 	other.left_arm.target_position = target
 	await advance(other)
-	assert_vector3_near(bone_pose(other.skeleton, "mixamorig:LeftHand").origin, target, MM)
+	assert_vector3_near(bone_pose(other.skeleton, "mixamorig_LeftHand").origin, target, MM)
 	# The left arm's chain now names the right arm's bones: the right hand goes to the target.
-	bone_map.set_skeleton_bone_name(&"LeftUpperArm", &"mixamorig:RightArm")
-	bone_map.set_skeleton_bone_name(&"LeftLowerArm", &"mixamorig:RightForeArm")
-	bone_map.set_skeleton_bone_name(&"LeftHand", &"mixamorig:RightHand")
+	bone_map.set_skeleton_bone_name(&"LeftUpperArm", &"mixamorig_RightArm")
+	bone_map.set_skeleton_bone_name(&"LeftLowerArm", &"mixamorig_RightForeArm")
+	bone_map.set_skeleton_bone_name(&"LeftHand", &"mixamorig_RightHand")
 	other.right_arm.active = false
 	await advance(other)
-	assert_vector3_near(bone_pose(other.skeleton, "mixamorig:RightHand").origin, target, MM)
+	assert_vector3_near(bone_pose(other.skeleton, "mixamorig_RightHand").origin, target, MM)

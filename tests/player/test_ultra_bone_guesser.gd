@@ -399,9 +399,10 @@ func test_two_bones_for_one_part_is_reported_as_a_choice() -> void:
 	bones.append(["hand.L", "mixamorig:LeftForeArm"])
 	var result := _guess(bones)
 	assert_eq(result.bones[&"LeftHand"], &"mixamorig:LeftHand", "the first in bone order")
-	assert_eq(result.problems.size(), 1, "%s" % [result.problems])
-	assert_string_contains(result.problems[0], "LeftHand: both mixamorig:LeftHand and hand.L")
-	assert_true(_guess(_mixamo(":")).problems.is_empty(), "control: one hand, no choice")
+	assert_eq(result.choices.size(), 1, "%s" % [result.choices])
+	assert_string_contains(result.choices[0], "LeftHand: both mixamorig:LeftHand and hand.L")
+	assert_true(result.is_complete(), "a choice does not stop the player being made")
+	assert_true(_guess(_mixamo(":")).choices.is_empty(), "control: one hand, no choice")
 
 
 func test_the_guess_becomes_a_humanoid_bone_map() -> void:

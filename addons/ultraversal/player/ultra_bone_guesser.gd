@@ -5,9 +5,11 @@ extends RefCounted
 ## take ([member UltraPlayerModel.bone_map]).
 ##
 ## Recognised: the profile's own names ([code]LeftUpperArm[/code]), Mixamo with [code]:[/code] or
-## [code]_[/code] ([code]mixamorig:LeftForeArm[/code]), Blender and Rigify ([code]DEF-upper_arm.L
-## [/code], [code]forearm.L[/code]), VRM ([code]J_Bip_L_UpperArm[/code]) and Unreal's mannequin
-## ([code]upperarm_l[/code], [code]calf_l[/code], [code]spine_01[/code]). A name is read as a
+## [code]_[/code] ([code]mixamorig:LeftForeArm[/code] in the file, [code]mixamorig_LeftForeArm
+## [/code] once imported: Godot's bone names cannot hold a colon), Blender and Rigify
+## ([code]DEF-upper_arm.L[/code], [code]forearm.L[/code]), VRM ([code]J_Bip_L_UpperArm[/code])
+## and Unreal's mannequin ([code]upperarm_l[/code], [code]calf_l[/code], [code]spine_01[/code]).
+## A name is read as a
 ## prefix (namespace, [code]mixamorig[/code], [code]DEF-[/code], [code]J_Bip_[/code]), a side
 ## ([code]Left[/code], [code]L_[/code], [code].L[/code], [code]_l[/code]), a body part and an
 ## index ([code]Spine2[/code], [code]spine.003[/code], [code]spine_01[/code]); the spine is the
@@ -103,9 +105,11 @@ class Result:
 	var missing := PackedStringArray()
 	## The [constant OPTIONAL] bones not found.
 	var missing_optional := PackedStringArray()
-	## What else stands in the way or was decided by a choice (two bones for one part, a limb
-	## whose bones are not parented in a row), one sentence each.
+	## What stands in the way besides missing bones (a limb whose bones are not parented in a
+	## row, which the IK cannot solve), one sentence each.
 	var problems := PackedStringArray()
+	## Where two bones could be one part and one was taken, one sentence each (worth a look).
+	var choices := PackedStringArray()
 	## The naming convention recognised: "Godot humanoid", "Mixamo", "Rigify", "VRM", "Unreal",
 	## "Blender" or "other" (most of the bones guessed are named so).
 	var convention := "other"
@@ -122,7 +126,8 @@ class Result:
 			bone_map.set_skeleton_bone_name(profile_name, bones[profile_name])
 		return bone_map
 
-	## The guess as lines to show: the convention, each bone guessed, what is missing, problems.
+	## The guess as lines to show: the convention, each bone guessed, what is missing, problems
+	## and choices.
 	func describe() -> PackedStringArray:
 		var lines := PackedStringArray(["convention: %s" % convention])
 		for profile_name: StringName in REQUIRED + OPTIONAL:
@@ -134,6 +139,8 @@ class Result:
 			lines.append("missing (optional): %s" % ", ".join(missing_optional))
 		for problem in problems:
 			lines.append("problem: %s" % problem)
+		for choice in choices:
+			lines.append("choice: %s" % choice)
 		return lines
 
 
@@ -293,7 +300,7 @@ static func _best(candidates: Array[_Reading], part: String, result: Result) -> 
 		elif not _before(best, reading):
 			tied = reading
 	if tied != null:
-		result.problems.append(
+		result.choices.append(
 			"%s: both %s and %s could be it; took %s" % [part, best.name, tied.name, best.name]
 		)
 	return best
