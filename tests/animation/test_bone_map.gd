@@ -130,3 +130,11 @@ func test_editing_the_map_is_seen_at_the_next_update() -> void:
 	other.right_arm.active = false
 	await advance(other)
 	assert_vector3_near(bone_pose(other.skeleton, "mixamorig_RightHand").origin, target, MM)
+
+
+func test_a_map_without_the_humanoid_profile_warns_on_the_model() -> void:
+	other.bone_map = BoneMap.new()
+	assert_eq(other._get_configuration_warnings().size(), 1)
+	assert_string_contains(other._get_configuration_warnings()[0], "SkeletonProfileHumanoid")
+	other.bone_map = UltraBoneGuesser.guess(other.skeleton).to_bone_map()
+	assert_eq(Array(other._get_configuration_warnings()), [], "control: the guessed map")

@@ -54,6 +54,7 @@ const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entit
 	set(value):
 		bone_map = value
 		_share_bone_map(true)
+		update_configuration_warnings()
 
 @export_group("Animation Channels")
 ## Whether the channels are applied to the animators every frame (off: the animators keep what
@@ -337,4 +338,8 @@ func _get_configuration_warnings() -> PackedStringArray:
 		warnings.append("Set Skeleton to the Skeleton3D the animators pose.")
 	if animators().is_empty():
 		warnings.append("No animator is set: the model will stay in its rest pose.")
+	if bone_map != null and not bone_map.profile is SkeletonProfileHumanoid:
+		warnings.append(
+			"Bone Map: give it a SkeletonProfileHumanoid profile (the animators name its bones)."
+		)
 	return warnings
