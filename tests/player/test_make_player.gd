@@ -153,3 +153,9 @@ func test_a_scene_without_a_skeleton_is_refused() -> void:
 	assert_string_contains(
 		UltraPlayerMaker.make(FOLDER.path_join("none.tscn"), TEMPLATE).error, "is not a scene"
 	)
+
+
+func test_a_scene_that_already_has_animators_is_refused() -> void:
+	var made := UltraPlayerMaker.make(MANNEQUIN, TEMPLATE, FOLDER.path_join("twice.tscn"))
+	assert_string_contains(made.error, "already has animators")
+	assert_false(FileAccess.file_exists(FOLDER.path_join("twice.tscn")))

@@ -12,7 +12,7 @@ extends RefCounted
 ## (the replay recorder's skeleton, the debug replay's model) points to the new ones. Nothing is
 ## written when a required bone is missing or a limb cannot be solved; the result says why.
 ## [codeblock]
-## var made := UltraPlayerMaker.make("res://characters/runner.tscn", "res://player/player.tscn")
+## var made := UltraPlayerMaker.make(character_scene_path, player_template_path)
 ## for line in made.describe():
 ##     print(line)   # guessed: LeftLowerArm ← mixamorig:LeftForeArm, …, written: …
 ## [/codeblock]
@@ -59,6 +59,13 @@ static func make(source_path: String, template_path: String, output_path: String
 		character.free()
 		result.error = "%s holds no Skeleton3D" % source_path
 		return result
+	for child in skeleton.get_children():
+		if child is UltraModelAnimator:
+			character.free()
+			result.error = (
+				"%s already has animators: use it as the player's model as it is" % source_path
+			)
+			return result
 	result.guess = UltraBoneGuesser.guess(skeleton)
 	if not result.guess.is_complete():
 		character.free()
