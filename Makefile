@@ -7,6 +7,7 @@
 #   make rerun   re-run a replay through the real player (REPLAY=<file> [SET="<change> …"])
 #   make editor  open the project in the Godot editor (under Xvfb where there is no display)
 #   make package the Asset Library downloads and listings in out/package/ (docs/PACKAGING.md)
+#   make make-player SCENE=character.tscn   a player scene from your character (docs/USING.md)
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
@@ -26,7 +27,7 @@ RUNNER ?= auto
 RUNNER_BASE := tests/framework/selected/project_test_base.gd
 
 .PHONY: FORCE help setup godot test format format-check lint unit play-check play bench shots soak \
-	replay-check rerun editor editor-shot clean package package-check asset-library-branch
+	replay-check rerun make-player editor editor-shot clean package package-check asset-library-branch
 
 help:
 	@sed -n '2,9p' Makefile | sed 's/^# *//'
@@ -157,6 +158,13 @@ rerun: setup
 	@[ -n "$(REPLAY)" ] || { echo "usage: make rerun REPLAY=<file> [SET=\"res://path.tres:property=value …\"]"; exit 2; }
 	@$(GODOT_SH) --fixed --headless --path . -s res://addons/ultraversal/replay/ultra_rerun_main.gd \
 		-- "$(abspath $(REPLAY))" $(SET) 2>&1 | grep -E '^(RERUN|ERROR|SCRIPT ERROR)'; exit $${PIPESTATUS[0]}
+
+# A player from a scene holding a Skeleton3D: <name>_player.tscn beside it, the bones guessed
+# and those it could not (docs/USING.md §5); a non-zero exit when nothing was written.
+make-player: setup
+	@[ -n "$(SCENE)" ] || { echo "usage: make make-player SCENE=path/to/character.tscn"; exit 2; }
+	@$(GODOT_SH) --headless --path . -s res://tools/make_player.gd -- "$(abspath $(SCENE))" 2>&1 \
+		| grep -Ev '^(Godot Engine|$$)'; exit $${PIPESTATUS[0]}
 
 # A replay file's summary, or a one-line error and a non-zero exit for a bad one.
 replay-check: setup

@@ -13,6 +13,9 @@ const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_
 var model_scene: PackedScene
 ## The second run's ghost colour (alpha: how opaque).
 var ghost_color := Color(0.2, 0.7, 1.0, 0.5)
+## The replay's bone names: each recorded pose goes to the model's bone of that name (empty: by
+## bone index).
+var bone_names := PackedStringArray()
 
 var _model: Node3D
 var _modifier: UltraReplayPoseModifier
@@ -109,6 +112,7 @@ func _place(
 		var skeleton_in_model := model.global_transform.affine_inverse() * skeleton.global_transform
 		model.global_transform = frame.model_transform * skeleton_in_model.affine_inverse()
 	if modifier != null:
+		modifier.bone_names = bone_names
 		modifier.frame = frame
 
 

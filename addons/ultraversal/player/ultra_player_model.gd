@@ -47,6 +47,14 @@ const UltraEntity := preload("res://addons/ultraversal/state_machine/ultra_entit
 @export var left_leg: UltraLimbAnimator
 ## The right leg's IK.
 @export var right_leg: UltraLimbAnimator
+## Maps Godot's humanoid bone names (what the animators' bone exports name) to this skeleton's
+## own: set on every animator above when it changes and when the model enters the tree (none:
+## each animator keeps its own). [UltraBoneGuesser] makes one from a skeleton's names.
+@export var bone_map: BoneMap:
+	set(value):
+		bone_map = value
+		_share_bone_map(true)
+		update_configuration_warnings()
 
 @export_group("Animation Channels")
 ## Whether the channels are applied to the animators every frame (off: the animators keep what
@@ -91,6 +99,7 @@ var _watched_driven := false
 func _enter_tree() -> void:
 	_source_resolved = false
 	_connect_skeleton()
+	_share_bone_map(false)
 
 
 func _exit_tree() -> void:
@@ -301,6 +310,15 @@ func _read_owner_body() -> void:
 			look_angle = Vector2(wrapf(world_look.x - body_yaw, -PI, PI), world_look.y)
 
 
+## Gives [member bone_map] to every animator; [param even_none]: also when it is none.
+func _share_bone_map(even_none: bool) -> void:
+	if bone_map == null and not even_none:
+		return
+	for animator in animators():
+		if animator.bone_map != bone_map:
+			animator.bone_map = bone_map
+
+
 func _connect_skeleton() -> void:
 	if skeleton == null or _connected_skeleton == skeleton:
 		return
@@ -322,4 +340,8 @@ func _get_configuration_warnings() -> PackedStringArray:
 		warnings.append("Set Skeleton to the Skeleton3D the animators pose.")
 	if animators().is_empty():
 		warnings.append("No animator is set: the model will stay in its rest pose.")
+	if bone_map != null and not bone_map.profile is SkeletonProfileHumanoid:
+		warnings.append(
+			"Bone Map: give it a SkeletonProfileHumanoid profile (the animators name its bones)."
+		)
 	return warnings
