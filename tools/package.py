@@ -31,7 +31,11 @@ Library serves for the template's listing) holds exactly the template's files. T
 listing points at a commit of the `asset-library` branch whose tree is the addon download
 (`--branch` writes that commit; `make asset-library-branch`).
 
-Usage: package.py [--out DIR] [--repository URL] [--branch NAME] [--list]
+Usage: package.py [--out DIR] [--repository URL] [--branch NAME] [--list] [--manifest]
+
+--manifest prints, without writing anything, one JSON object: "addon" maps every file of the addon
+download to the repository file it is made from (the relocation map), "project" lists the
+template's files. The docs check (tests/docs/) reads it.
 """
 from __future__ import annotations
 
@@ -191,17 +195,8 @@ def build_addon(all_files: list[str], ver: str) -> Download:
     """The game developer's download: the framework and the ready player, all under
     addons/ultraversal/."""
     download = Download(f"ultraversal-addon-{ver}")
-    moved = player_files(all_files)
-    pattern = relocation_pattern(moved)
-    sources: dict[str, str] = {}
-    for path in all_files:
-        if path.startswith(ADDON + "/"):
-            sources[path] = path
-    for path in moved:
-        sources[f"{KIT}/{path}"] = path
-    for source, target in ADDON_DOCS.items():
-        if (ROOT / source).is_file():
-            sources[target] = source
+    pattern = relocation_pattern(player_files(all_files))
+    sources = addon_sources(all_files)
     for target, source in sorted(sources.items()):
         data = (ROOT / source).read_bytes()
         if is_text(target):
@@ -338,13 +333,44 @@ def commit_branch(download: Download, branch: str, ver: str) -> str:
     return commit
 
 
+def addon_sources(all_files: list[str]) -> dict[str, str]:
+    """The addon download's files: path in the download -> the repository file it is made from."""
+    sources: dict[str, str] = {}
+    for path in all_files:
+        if path.startswith(ADDON + "/"):
+            sources[path] = path
+    for path in player_files(all_files):
+        sources[f"{KIT}/{path}"] = path
+    for source, target in ADDON_DOCS.items():
+        if (ROOT / source).is_file():
+            sources[target] = source
+    return sources
+
+
+def print_manifest() -> int:
+    """Prints {"addon": {download path: source}, "project": [paths]} (nothing is written)."""
+    files = project_files()
+    ignored = export_ignored(files)
+    manifest = {
+        "addon": addon_sources(files),
+        "project": [p for p in files if p not in ignored],
+    }
+    print(json.dumps(manifest, indent=None, sort_keys=True))
+    return 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--out", default=str(ROOT / "out" / "package"))
     parser.add_argument("--repository", help="public repository URL for the listings")
     parser.add_argument("--branch", help="also commit the addon download on this branch")
     parser.add_argument("--list", action="store_true", help="print every file of both zips")
+    parser.add_argument(
+        "--manifest", action="store_true", help="print both downloads' files as JSON, write nothing"
+    )
     args = parser.parse_args()
+    if args.manifest:
+        return print_manifest()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     try:
