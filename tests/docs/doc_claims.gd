@@ -113,10 +113,10 @@ func check_controls(doc: MarkdownDoc, table: MarkdownDoc.Table) -> PackedStringA
 		var line := table.row_lines[r]
 		if row.size() <= action_column:
 			continue
-		var action_parts := row[action_column].split(" / ")
 		for column: int in columns:
 			if column >= row.size():
 				continue
+			var action_parts := row[action_column].split(" / ")
 			var key_parts := row[column].split(" / ")
 			if key_parts.size() != action_parts.size():
 				key_parts = PackedStringArray([row[column]])
@@ -450,7 +450,8 @@ func _slot_claim(doc: MarkdownDoc, term: MarkdownDoc.Span) -> PackedStringArray:
 
 #region The template's contents
 ## A paragraph marked [code]<!-- docs: the template's files -->[/code] names, in backticks,
-## every top-level file and folder of the project template (tools/package.py) and nothing else.
+## every top-level file and folder of the project template (tools/package.py) and nothing else
+## (what it names in parentheses are remarks).
 func check_template_list(doc: MarkdownDoc) -> PackedStringArray:
 	var problems := PackedStringArray()
 	for b in doc.text_blocks.size():
@@ -467,9 +468,13 @@ func check_template_list(doc: MarkdownDoc) -> PackedStringArray:
 				continue
 			top[first + ("/" if path.contains("/") else "")] = true
 		var named := {}
+		var masked := MarkdownDoc.mask_code(block.text)
 		for span in doc.spans:
 			if span.block != b:
 				continue
+			var before := masked.substr(0, span.offset)
+			if before.count("(") > before.count(")"):
+				continue  # a remark in parentheses, not an entry of the list
 			if DocsChecker.looks_like_path(span.text) or top.has(span.text):
 				named[span.text.split("/")[0] + ("/" if span.text.contains("/") else "")] = span
 		for entry: String in top:

@@ -42,6 +42,8 @@ class Span:
 	var sentence := ""
 	## The text of its block between the previous span and this one.
 	var before := ""
+	## Where it starts in its block's text.
+	var offset := 0
 
 	func _init(text_: String, line_: int, block_: int, section_: int) -> void:
 		text = text_
@@ -308,6 +310,7 @@ func _add_block(text: String, line: int, section: int, marker: String) -> void:
 		var span := Span.new(inner.strip_edges(), line + text.count("\n", 0, index), block_index, section)
 		span.sentence = _sentence(text, masked, index)
 		span.before = text.substr(previous_end, index - previous_end)
+		span.offset = index
 		spans.append(span)
 		previous_end = close + ticks
 		index = close + ticks

@@ -11,8 +11,9 @@ extends UltraComponent
 ## asked and from where.
 ## [codeblock]
 ## func _component_physics_process(_delta: float) -> void:
+##     var body := entity as CharacterBody3D
 ##     if not body.is_on_floor():
-##         switch_state(Falling)
+##         switch_state(ParkourFalling)  # a state's script (class), or its node
 ## [/codeblock]
 
 ## Emitted after the state entered (after its post-enter hooks).
