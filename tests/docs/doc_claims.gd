@@ -12,25 +12,59 @@ const DocsChecker := preload("docs_checker.gd")
 
 ## Number words the counts may be written in.
 const NUMBERS := {
-	"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-	"nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14,
-	"fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20,
+	"one": 1,
+	"two": 2,
+	"three": 3,
+	"four": 4,
+	"five": 5,
+	"six": 6,
+	"seven": 7,
+	"eight": 8,
+	"nine": 9,
+	"ten": 10,
+	"eleven": 11,
+	"twelve": 12,
+	"thirteen": 13,
+	"fourteen": 14,
+	"fifteen": 15,
+	"sixteen": 16,
+	"seventeen": 17,
+	"eighteen": 18,
+	"nineteen": 19,
+	"twenty": 20,
 	"thirty": 30,
 }
 ## The player's scene: the states and abilities a count means when it names no other subject.
 const PLAYER_SCENE := "res://scenes/player/player.tscn"
 ## The gamepad names of a controls table → their buttons.
 const JOY_BUTTONS := {
-	"A": JOY_BUTTON_A, "B": JOY_BUTTON_B, "X": JOY_BUTTON_X, "Y": JOY_BUTTON_Y,
-	"Back": JOY_BUTTON_BACK, "Start": JOY_BUTTON_START, "L3": JOY_BUTTON_LEFT_STICK,
-	"R3": JOY_BUTTON_RIGHT_STICK, "LB": JOY_BUTTON_LEFT_SHOULDER, "RB": JOY_BUTTON_RIGHT_SHOULDER,
+	"A": JOY_BUTTON_A,
+	"B": JOY_BUTTON_B,
+	"X": JOY_BUTTON_X,
+	"Y": JOY_BUTTON_Y,
+	"Back": JOY_BUTTON_BACK,
+	"Start": JOY_BUTTON_START,
+	"L3": JOY_BUTTON_LEFT_STICK,
+	"R3": JOY_BUTTON_RIGHT_STICK,
+	"LB": JOY_BUTTON_LEFT_SHOULDER,
+	"RB": JOY_BUTTON_RIGHT_SHOULDER,
 	"Guide": JOY_BUTTON_GUIDE,
 }
 ## Keyboard words of a controls table → the key names Godot gives ([method OS.get_keycode_string]).
 const KEY_WORDS := {
-	"Esc": "Escape", "Ctrl": "Ctrl", "↑": "Up", "↓": "Down", "←": "Left", "→": "Right",
-	"PgUp": "PageUp", "PgDn": "PageDown", "Enter": "Enter", "Tab": "Tab", "Shift": "Shift",
-	"Space": "Space", "Alt": "Alt",
+	"Esc": "Escape",
+	"Ctrl": "Ctrl",
+	"↑": "Up",
+	"↓": "Down",
+	"←": "Left",
+	"→": "Right",
+	"PgUp": "PageUp",
+	"PgDn": "PageDown",
+	"Enter": "Enter",
+	"Tab": "Tab",
+	"Shift": "Shift",
+	"Space": "Space",
+	"Alt": "Alt",
 }
 
 ## What the project holds.
@@ -38,18 +72,23 @@ var facts: DocsFacts
 ## The retired terms: [code]{"term": RegEx, "text", "glob", "why"}[/code] each.
 var retired: Array[Dictionary] = []
 
-var _count := RegEx.create_from_string(
-	"(?i)\\b(\\d+|(?:twenty|thirty)-(?:one|two|three|four|five|six|seven|eight|nine)|"
-	+ "one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|"
-	+ "sixteen|seventeen|eighteen|nineteen|twenty|thirty)\\s+(?:(?:parkour|animation)\\s+)?"
-	+ "(states|abilities|tutorials|channels)\\b"
+var _count := (
+	RegEx
+	. create_from_string(
+		(
+			"(?i)\\b(\\d+|(?:twenty|thirty)-(?:one|two|three|four|five|six|seven|eight|nine)|"
+			+ "one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|"
+			+ "sixteen|seventeen|eighteen|nineteen|twenty|thirty)\\s+(?:(?:parkour|animation)\\s+)?"
+			+ "(states|abilities|tutorials|channels)\\b"
+		)
+	)
 )
 var _ticks := RegEx.create_from_string("(\\d+) physics ticks")
 var _tutorial := RegEx.create_from_string("(?i)\\btutorial (\\d\\d)\\b")
 
 
-func _init(facts_: DocsFacts, retired_text: String = "") -> void:
-	facts = facts_
+func _init(with_facts: DocsFacts, retired_text: String = "") -> void:
+	facts = with_facts
 	retired = parse_retired(retired_text)
 
 
@@ -64,13 +103,17 @@ static func parse_retired(text: String) -> Array[Dictionary]:
 		if fields.size() < 3:
 			continue
 		var term := fields[0].strip_edges()
-		result.append(
-			{
-				"text": term,
-				"term": RegEx.create_from_string("(?i)\\b" + term.replace(" ", "\\s+") + "s?\\b"),
-				"glob": fields[1].strip_edges(),
-				"why": fields[2].strip_edges(),
-			}
+		(
+			result
+			. append(
+				{
+					"text": term,
+					"term":
+					RegEx.create_from_string("(?i)\\b" + term.replace(" ", "\\s+") + "s?\\b"),
+					"glob": fields[1].strip_edges(),
+					"why": fields[2].strip_edges(),
+				}
+			)
 		)
 	return result
 
@@ -126,7 +169,10 @@ func check_controls(doc: MarkdownDoc, table: MarkdownDoc.Table) -> PackedStringA
 				for action in actions:
 					if not bindings.has(action):
 						problems.append(
-							"%s:%d: `%s` is not an action the player registers" % [doc.path, line, action]
+							(
+								"%s:%d: `%s` is not an action the player registers"
+								% [doc.path, line, action]
+							)
 						)
 				var inputs := _inputs_in(key_parts[p], str(columns[column]))
 				problems.append_array(_pair(doc, line, inputs, actions, bindings, listed))
@@ -137,7 +183,10 @@ func check_controls(doc: MarkdownDoc, table: MarkdownDoc.Table) -> PackedStringA
 	for action: String in bindings:
 		if not listed.has(action):
 			problems.append(
-				"%s:%d: the controls table has no row for the action `%s`" % [doc.path, table.line, action]
+				(
+					"%s:%d: the controls table has no row for the action `%s`"
+					% [doc.path, table.line, action]
+				)
 			)
 			continue
 		for binding: String in bindings[action]:
@@ -180,9 +229,10 @@ func _pair(
 				(listed[action] as Dictionary)[input] = true
 		if not found:
 			problems.append(
-				"%s:%d: %s is not bound to %s in the map the player registers" % [
-					doc.path, line, _shown(input), " or ".join(candidates.duplicate())
-				]
+				(
+					"%s:%d: %s is not bound to %s in the map the player registers"
+					% [doc.path, line, _shown(input), " or ".join(candidates.duplicate())]
+				)
 			)
 	return problems
 
@@ -216,7 +266,9 @@ func _inputs_in(cell: String, kind: String) -> PackedStringArray:
 				found.append_array(["key:Up", "key:Left", "key:Down", "key:Right"])
 			elif KEY_WORDS.has(word):
 				found.append("key:" + str(KEY_WORDS[word]))
-			elif word.length() == 1 and (word >= "A" and word <= "Z" or word >= "0" and word <= "9"):
+			elif (
+				word.length() == 1 and (word >= "A" and word <= "Z" or word >= "0" and word <= "9")
+			):
 				found.append("key:" + word)
 			elif word.length() <= 3 and word.begins_with("F") and word.substr(1).is_valid_int():
 				found.append("key:" + word)
@@ -260,11 +312,18 @@ func check_counts(doc: MarkdownDoc) -> PackedStringArray:
 			var subject := _subject(doc, sentence)
 			var actual := _actual(noun, subject)
 			if actual >= 0 and actual != stated:
-				var line := block.line + plain.count("\n", 0, found.get_start())
+				var line := block.line + MarkdownDoc.lines_before(plain, found.get_start())
 				problems.append(
 					(
-						"%s:%d: \"%s\": %s has %d %s"
-						% [doc.path, line, found.get_string(), subject.trim_prefix("res://"), actual, noun]
+						'%s:%d: "%s": %s has %d %s'
+						% [
+							doc.path,
+							line,
+							found.get_string(),
+							subject.trim_prefix("res://"),
+							actual,
+							noun
+						]
 					)
 				)
 	return problems
@@ -363,7 +422,7 @@ func _line_problems(doc: MarkdownDoc, entry: Dictionary) -> PackedStringArray:
 		var found := (term["term"] as RegEx).search(masked)
 		if found != null and not facts.glob(str(term["glob"])):
 			problems.append(
-				"%s:%d: \"%s\": %s" % [doc.path, entry["line"], found.get_string(), term["why"]]
+				'%s:%d: "%s": %s' % [doc.path, entry["line"], found.get_string(), term["why"]]
 			)
 	var ticks := _ticks.search(masked)
 	if ticks != null:
@@ -374,15 +433,26 @@ func _line_problems(doc: MarkdownDoc, entry: Dictionary) -> PackedStringArray:
 			if not project.contains("physics_ticks_per_second=%d" % stated):
 				problems.append(
 					(
-						"%s:%d: \"%s\": project.godot does not set %s (Godot's default is %d)"
-						% [doc.path, entry["line"], ticks.get_string(), key, ProjectSettings.get_setting(key)]
+						'%s:%d: "%s": project.godot does not set %s (Godot\'s default is %d)'
+						% [
+							doc.path,
+							entry["line"],
+							ticks.get_string(),
+							key,
+							ProjectSettings.get_setting(key)
+						]
 					)
 				)
 		elif ProjectSettings.get_setting(key) != stated:
 			problems.append(
 				(
-					"%s:%d: \"%s\": the project runs %d physics ticks a second"
-					% [doc.path, entry["line"], ticks.get_string(), ProjectSettings.get_setting(key)]
+					'%s:%d: "%s": the project runs %d physics ticks a second'
+					% [
+						doc.path,
+						entry["line"],
+						ticks.get_string(),
+						ProjectSettings.get_setting(key)
+					]
 				)
 			)
 	return problems
@@ -405,10 +475,13 @@ func _span_claims(doc: MarkdownDoc, span: MarkdownDoc.Span) -> PackedStringArray
 		var target := span.text.split(" ", false)[1]
 		var recipe := str(facts.make_targets.get(target, ""))
 		if not recipe.contains("tutorials/"):
-			problems.append(
-				(
-					"%s:%d: `%s` does not play the tutorials' tours (their scenes are not in its recipe)"
-					% [doc.path, span.line, span.text]
+			(
+				problems
+				. append(
+					(
+						"%s:%d: `%s` does not play the tutorials' tours (their scenes are not in its recipe)"
+						% [doc.path, span.line, span.text]
+					)
 				)
 			)
 	return problems
@@ -438,7 +511,7 @@ func _slot_claim(doc: MarkdownDoc, term: MarkdownDoc.Span) -> PackedStringArray:
 	if not names.has(text):
 		problems.append(
 			(
-				"%s:%d: \"%s\" is not a collider slot (UltraPlayerCollider.Slot: %s)"
+				'%s:%d: "%s" is not a collider slot (UltraPlayerCollider.Slot: %s)'
 				% [doc.path, term.line, text, ", ".join(names)]
 			)
 		)
@@ -480,7 +553,10 @@ func check_template_list(doc: MarkdownDoc) -> PackedStringArray:
 		for entry: String in top:
 			if not named.has(entry):
 				problems.append(
-					"%s:%d: the template holds `%s`, which this list leaves out" % [doc.path, block.line, entry]
+					(
+						"%s:%d: the template holds `%s`, which this list leaves out"
+						% [doc.path, block.line, entry]
+					)
 				)
 		for entry: String in named:
 			if not top.has(entry):

@@ -11,8 +11,28 @@ const DocsFacts := preload("docs_facts.gd")
 
 ## Suffixes that make a word in backticks a file name.
 const FILE_SUFFIXES: PackedStringArray = [
-	"gd", "tscn", "tres", "md", "png", "jpg", "svg", "json", "py", "sh", "cfg", "gdshader", "txt",
-	"uid", "import", "godot", "toml", "uvreplay", "zip", "gdignore", "xml", "log"
+	"gd",
+	"tscn",
+	"tres",
+	"md",
+	"png",
+	"jpg",
+	"svg",
+	"json",
+	"py",
+	"sh",
+	"cfg",
+	"gdshader",
+	"txt",
+	"uid",
+	"import",
+	"godot",
+	"toml",
+	"uvreplay",
+	"zip",
+	"gdignore",
+	"xml",
+	"log"
 ]
 ## Names the class rule holds to types: a word with one of these prefixes must be a class (or a
 ## preloaded script, an inner class, an autoload).
@@ -31,8 +51,8 @@ var _res_path := RegEx.create_from_string("res://[A-Za-z0-9_./%<>*…-]*")
 var _member_start := RegEx.create_from_string("^(func|var|const|signal|@|class|enum|static|#)")
 
 
-func _init(facts_: DocsFacts, allowed_text: String = "") -> void:
-	facts = facts_
+func _init(with_facts: DocsFacts, allowed_text: String = "") -> void:
+	facts = with_facts
 	allowed = parse_allowed(allowed_text)
 
 
@@ -118,26 +138,38 @@ func _span_problem(doc: MarkdownDoc, span: MarkdownDoc.Span, context: PackedStri
 		return ""
 	if text == "make" or text.begins_with("make "):
 		return _make_problem(text)
+	var problem := _res_paths_problem(doc, text, context)
+	if not problem.is_empty():
+		pass
+	elif text.contains(" "):
+		problem = _phrase_problem(doc, text, context)
+	elif looks_like_path(text):
+		problem = _slash_problem(doc, text, context)
+	elif _identifier.search(text) != null or text.ends_with(")") or text.contains("*"):
+		problem = name_problem(doc, text)
+	return problem
+
+
+## The problem of the first res:// path inside a longer span ("" when none).
+func _res_paths_problem(doc: MarkdownDoc, text: String, context: PackedStringArray) -> String:
 	for found in _res_path.search_all(text):
 		var path := found.get_string().rstrip(".,)")
 		if path != text:
 			var problem := path_problem(doc, path, context)
 			if not problem.is_empty():
 				return problem
-	if text.contains(" "):
-		return _phrase_problem(doc, text, context)
-	if looks_like_path(text):
-		var problem := path_problem(doc, text, context)
-		if not problem.is_empty() and text.get_extension().is_empty() and not text.ends_with("/"):
-			# A slash name that is no file: a cast id ("vault/left_hand/*"), a node path
-			# ("Skeleton3D/LeftArm"), a setting ("ultraversal/replay/preview_model").
-			if _is_code_name(text):
-				return ""
-			return "`%s`: no such file or folder, cast id, node path or setting" % text
-		return problem
-	if _identifier.search(text) != null or text.ends_with(")") or text.contains("*"):
-		return name_problem(doc, text)
 	return ""
+
+
+## A path, or a slash name that is no file: a cast id ("vault/left_hand/*"), a node path
+## ("HUD/DebugOverlay"), a setting ("ultraversal/replay/preview_model").
+func _slash_problem(doc: MarkdownDoc, text: String, context: PackedStringArray) -> String:
+	var problem := path_problem(doc, text, context)
+	if problem.is_empty() or not text.get_extension().is_empty() or text.ends_with("/"):
+		return problem
+	if _is_code_name(text):
+		return ""
+	return "`%s`: no such file or folder, cast id, node path or setting" % text
 
 
 ## Whether a slash name without a suffix is a name the code uses: the text (up to its first
@@ -229,23 +261,40 @@ static func looks_like_path(word: String) -> bool:
 func path_problem(doc: MarkdownDoc, raw: String, context: PackedStringArray) -> String:
 	if raw.begins_with("user://") or _is_allowed(doc, raw):
 		return ""
-	var is_res := raw.begins_with("res://")
 	var pattern := as_glob(raw.trim_prefix("res://"))
 	if pattern.is_empty() or pattern == "/":
 		return ""
 	# A suffix (".tres", ".uvreplay"): some file has it, or the code names it.
-	if RegEx.create_from_string("^\\.[a-z0-9]+$").search(raw) != null and facts.kind_of(raw).is_empty():
-		var suffix := raw.substr(1)
-		if facts.has_extension(suffix) or facts.has_word(suffix):
-			return ""
-		return "`%s`: no file has this suffix and the code does not name it" % raw
+	if (
+		RegEx.create_from_string("^\\.[a-z0-9]+$").search(raw) != null
+		and facts.kind_of(raw).is_empty()
+	):
+		return _suffix_problem(raw)
+	if _found(doc, raw, pattern, context):
+		return ""
+	if not facts.package_error.is_empty() and pattern.contains("parkour/"):
+		return "`%s`: cannot check a path of the addon download: %s" % [raw, facts.package_error]
+	return "`%s`: no such file or folder" % raw
+
+
+func _suffix_problem(raw: String) -> String:
+	var suffix := raw.substr(1)
+	if facts.has_extension(suffix) or facts.has_word(suffix):
+		return ""
+	return "`%s`: no file has this suffix and the code does not name it" % raw
+
+
+## Whether a path (made a [param pattern]) is found from one of the bases [method path_problem]
+## tells, or is generated.
+func _found(doc: MarkdownDoc, raw: String, pattern: String, context: PackedStringArray) -> bool:
+	var is_res := raw.begins_with("res://")
+	var wild := pattern.contains("*") or pattern.contains("?")
 	# A bare name ("player.tscn", "float/"): a file or folder of that name in the doc's folder
 	# (a tutorial's) or, for the other docs, anywhere in the project.
-	if not is_res and not pattern.trim_suffix("/").contains("/") and not pattern.contains("*"):
+	if not is_res and not pattern.trim_suffix("/").contains("/") and not wild:
 		var under := doc.path.get_base_dir() if doc.path.begins_with("tutorials/") else ""
 		if not facts.named(pattern, under).is_empty():
-			return ""
-	var wild := pattern.contains("*") or pattern.contains("?")
+			return true
 	var bases := PackedStringArray([""])
 	if not is_res:
 		bases.append_array([doc.path.get_base_dir() + "/", "addons/ultraversal/"])
@@ -255,18 +304,14 @@ func path_problem(doc: MarkdownDoc, raw: String, context: PackedStringArray) -> 
 				bases.append(folder.get_base_dir() + "/")
 	for base in bases:
 		var candidate := (base + pattern).simplify_path() + ("/" if pattern.ends_with("/") else "")
-		if candidate.begins_with("/"):
-			candidate = candidate.substr(1)
-		if _exists(candidate, wild):
-			return ""
-		if base.is_empty() and facts.is_ignored(candidate):
-			return ""
-	if not is_res and pattern.begins_with("parkour/"):
-		if facts.in_package("addons/ultraversal/" + pattern):
-			return ""
-	if not facts.package_error.is_empty() and pattern.contains("parkour/"):
-		return "`%s`: cannot check a path of the addon download: %s" % [raw, facts.package_error]
-	return "`%s`: no such file or folder" % raw
+		candidate = candidate.trim_prefix("/")
+		if _exists(candidate, wild) or (base.is_empty() and facts.is_ignored(candidate)):
+			return true
+	return (
+		not is_res
+		and pattern.begins_with("parkour/")
+		and facts.in_package("addons/ultraversal/" + pattern)
+	)
 
 
 func _exists(candidate: String, wild: bool) -> bool:
@@ -351,21 +396,31 @@ func name_problem(doc: MarkdownDoc, text: String) -> String:
 	if is_call:
 		name = name.left(name.find("("))
 	if name.contains("*"):
-		return "" if not facts.types_matching(name).is_empty() or facts.glob(name) else (
-			"`%s`: no class matches" % text
-		)
+		var matches := not facts.types_matching(name).is_empty() or facts.glob(name)
+		return "" if matches else "`%s`: no class matches" % text
 	var parts := name.split(".")
 	if parts.size() > 1:
 		return _dotted_problem(text, parts, is_call)
 	if is_call:
-		if facts.has_method_anywhere(name) or not facts.type_of(name).is_empty():
-			return ""
-		return "`%s`: no method `%s` in the project's scripts or Godot's classes" % [text, name]
+		var known := facts.has_method_anywhere(name) or not facts.type_of(name).is_empty()
+		return (
+			""
+			if known
+			else ("`%s`: no method `%s` in the project's scripts or Godot's classes" % [text, name])
+		)
+	return _word_problem(text, name)
+
+
+## A name without dots or parentheses: a class, or a word of the code, a node's name.
+func _word_problem(text: String, name: String) -> String:
 	if _has_type_prefix(name):
-		if not facts.type_of(name).is_empty():
-			return ""
-		return "`%s`: no class, preloaded script or autoload of that name" % text
-	if name[0] == name[0].to_upper() and name[0] != "_" and not facts.type_of(name).is_empty():
+		return (
+			""
+			if not facts.type_of(name).is_empty()
+			else "`%s`: no class, preloaded script or autoload of that name" % text
+		)
+	var is_type := name[0] == name[0].to_upper() and name[0] != "_"
+	if is_type and not facts.type_of(name).is_empty():
 		return ""
 	if facts.has_word(name) or facts.has_node_path(name):
 		return ""
@@ -382,21 +437,24 @@ static func _has_type_prefix(name: String) -> bool:
 
 func _dotted_problem(text: String, parts: PackedStringArray, is_call: bool) -> String:
 	var type := facts.type_of(parts[0])
-	if type.is_empty():
-		if parts[0][0] == parts[0][0].to_lower():
-			# A variable's member ("pose.reached", "player.ray_cast_array"): the member's name.
-			var member := parts[parts.size() - 1]
-			if is_call and facts.has_method_anywhere(member):
-				return ""
-			if not is_call and (facts.has_word(member) or facts.has_method_anywhere(member)):
-				return ""
-			return "`%s`: no member `%s` in the project's code" % [text, member]
-		if _has_type_prefix(parts[0]):
-			return "`%s`: no class `%s`" % [text, parts[0]]
-		# A bone or node name with a dot ("Hand.R").
-		if facts.code_has("\"" + ".".join(parts) + "\"") or facts.has_node_path(".".join(parts)):
-			return ""
-		return "`%s`: no class, bone or node `%s`" % [text, parts[0]]
+	if not type.is_empty():
+		return _member_problem(text, parts, type)
+	if parts[0][0] == parts[0][0].to_lower():
+		# A variable's member ("pose.reached", "player.ray_cast_array"): the member's name.
+		var member := parts[parts.size() - 1]
+		var known := facts.has_method_anywhere(member) or (not is_call and facts.has_word(member))
+		return "" if known else "`%s`: no member `%s` in the project's code" % [text, member]
+	if _has_type_prefix(parts[0]):
+		return "`%s`: no class `%s`" % [text, parts[0]]
+	# A bone or node name with a dot ("Hand.R").
+	var joined := ".".join(parts)
+	if facts.code_has('"' + joined + '"') or facts.has_node_path(joined):
+		return ""
+	return "`%s`: no class, bone or node `%s`" % [text, parts[0]]
+
+
+## A member of a type ("UltraPlayer.movement", "UltraPlayerCollider.Slot.HAND_R").
+func _member_problem(text: String, parts: PackedStringArray, type: String) -> String:
 	if type.begins_with("inner:") or type.begins_with("builtin:"):
 		return ""
 	var members := facts.members_of(type)
@@ -436,7 +494,10 @@ func check_links(doc: MarkdownDoc) -> PackedStringArray:
 			)
 			if not linked.anchors.has(anchor):
 				problems.append(
-					"%s:%d: link to `%s`: %s has no heading #%s" % [doc.path, link.line, link.text, path, anchor]
+					(
+						"%s:%d: link to `%s`: %s has no heading #%s"
+						% [doc.path, link.line, link.text, path, anchor]
+					)
 				)
 	return problems
 
@@ -466,7 +527,10 @@ func check_tree(doc: MarkdownDoc, block: MarkdownDoc.Block) -> PackedStringArray
 			continue
 		var parent: Dictionary = {}
 		for j in range(entries.size() - 1, -1, -1):
-			if (entries[j]["indent"] as int) < indent and (entries[j]["path"] as String).ends_with("/"):
+			if (
+				(entries[j]["indent"] as int) < indent
+				and (entries[j]["path"] as String).ends_with("/")
+			):
 				parent = entries[j]
 				break
 		var base := "" if parent.is_empty() else str(parent["path"])
@@ -476,9 +540,17 @@ func check_tree(doc: MarkdownDoc, block: MarkdownDoc.Block) -> PackedStringArray
 			var word := words[w]
 			var at := line.find(word, after)
 			after = at + word.length()
-			var is_path := w == 0 or (
-				(word.ends_with("/") or not word.get_extension().is_empty() or facts.kind_of(base + word) != "")
-				and line.substr(0, at).ends_with(" ") and not line.substr(0, at).ends_with("   ")
+			var is_path := (
+				w == 0
+				or (
+					(
+						word.ends_with("/")
+						or not word.get_extension().is_empty()
+						or facts.kind_of(base + word) != ""
+					)
+					and line.substr(0, at).ends_with(" ")
+					and not line.substr(0, at).ends_with("   ")
+				)
 			)
 			if not is_path or not looks_like_path(word) and facts.kind_of(base + word).is_empty():
 				description_column = at

@@ -15,7 +15,11 @@ const CODE_SUFFIXES: PackedStringArray = [
 ]
 ## Folders of the project never walked (caches, outputs, the deployed test addons).
 const SKIPPED_DIRS: PackedStringArray = [
-	"out", "addons/gd-tools-test", "addons/gd-tools-coverage", "addons/gd-tools-editor", "addons/gut"
+	"out",
+	"addons/gd-tools-test",
+	"addons/gd-tools-coverage",
+	"addons/gd-tools-editor",
+	"addons/gut"
 ]
 ## Where a compile's messages come from when a snippet fails (a Godot of its own, see
 ## [method compile]).
@@ -214,15 +218,15 @@ func _read_code() -> void:
 	var word := RegEx.create_from_string("[A-Za-z_][A-Za-z0-9_]*")
 	var function := RegEx.create_from_string("(?m)^\\s*(?:static\\s+)?func\\s+(\\w+)")
 	var preload_const := RegEx.create_from_string(
-		"(?m)^\\s*const\\s+(\\w+)\\s*:?=\\s*preload\\(\\s*\"([^\"]+\\.gd)\"\\s*\\)"
+		'(?m)^\\s*const\\s+(\\w+)\\s*:?=\\s*preload\\(\\s*"([^"]+\\.gd)"\\s*\\)'
 	)
 	var inner := RegEx.create_from_string("(?m)^\\s*class\\s+(\\w+)")
-	var node := RegEx.create_from_string(
-		"(?m)^\\[node name=\"([^\"]+)\"(?:[^\\]]*?parent=\"([^\"]*)\")?"
-	)
+	var node := RegEx.create_from_string('(?m)^\\[node name="([^"]+)"(?:[^\\]]*?parent="([^"]*)")?')
 	for path in files:
 		if not CODE_SUFFIXES.has(path.get_extension()) and path != "Makefile":
 			continue
+		if path.begins_with("tests/docs/"):
+			continue  # the docs check itself: its fixtures name what does not exist
 		var text := FileAccess.get_file_as_string("res://" + path)
 		chunks.append(text)
 		for found in word.search_all(text):
@@ -272,8 +276,8 @@ func has_method_anywhere(name: String) -> bool:
 	if _functions.has(name):
 		return true
 	if _native_methods.is_empty():
-		for class_name_ in ClassDB.get_class_list():
-			for method: Dictionary in ClassDB.class_get_method_list(class_name_, true):
+		for native in ClassDB.get_class_list():
+			for method: Dictionary in ClassDB.class_get_method_list(native, true):
 				_native_methods[str(method["name"])] = true
 		for function: String in [
 			"print", "lerp", "preload", "load", "range", "str", "len", "push_error", "super"
@@ -301,20 +305,22 @@ func has_method_anywhere(name: String) -> bool:
 ## class, a class of Godot, an autoload, a script constant preloading a script, an inner class
 ## ("inner:Name"), or "" for none.
 func type_of(name: String) -> String:
+	var found := ""
 	if _global_classes.has(name):
-		return str(_global_classes[name])
-	if ClassDB.class_exists(name) or Engine.has_singleton(name):
-		return "native:" + name
-	for type in TYPE_MAX:
-		if type_string(type) == name:
-			return "builtin:" + name
-	if _autoloads.has(name):
-		return str(_autoloads[name])
-	if _preloads.has(name):
-		return str(_preloads[name])
-	if _inner_classes.has(name):
-		return "inner:" + name
-	return ""
+		found = str(_global_classes[name])
+	elif ClassDB.class_exists(name) or Engine.has_singleton(name):
+		found = "native:" + name
+	elif _autoloads.has(name):
+		found = str(_autoloads[name])
+	elif _preloads.has(name):
+		found = str(_preloads[name])
+	elif _inner_classes.has(name):
+		found = "inner:" + name
+	else:
+		for type in TYPE_MAX:
+			if type_string(type) == name:
+				found = "builtin:" + name
+	return found
 
 
 ## Every type name [method type_of] knows that matches [param pattern] ("Ultra*", "*Helper").
@@ -348,7 +354,9 @@ func members_of(type: String) -> Dictionary:
 					members[str(entry["name"])] = true
 			var constants := script.get_script_constant_map()
 			for constant: String in constants:
-				members[constant] = constants[constant] if constants[constant] is Dictionary else true
+				members[constant] = (
+					constants[constant] if constants[constant] is Dictionary else true
+				)
 			native = script.get_instance_base_type()
 			script = script.get_base_script()
 	if not native.is_empty() and ClassDB.class_exists(native):
@@ -356,8 +364,8 @@ func members_of(type: String) -> Dictionary:
 			members[str(method["name"])] = true
 		for property: Dictionary in ClassDB.class_get_property_list(native):
 			members[str(property["name"])] = true
-		for signal_: Dictionary in ClassDB.class_get_signal_list(native):
-			members[str(signal_["name"])] = true
+		for entry: Dictionary in ClassDB.class_get_signal_list(native):
+			members[str(entry["name"])] = true
 		for constant in ClassDB.class_get_integer_constant_list(native):
 			members[constant] = true
 		for enum_name in ClassDB.class_get_enum_list(native):
@@ -522,6 +530,8 @@ func _compile_messages(source: String) -> Array[Dictionary]:
 			var space := rest.find(" ")
 			errors.append({"line": rest.left(space).to_int(), "message": rest.substr(space + 1)})
 	if errors.is_empty():
-		errors.append({"line": 0, "message": "does not compile (the parser's message was not read)"})
+		errors.append(
+			{"line": 0, "message": "does not compile (the parser's message was not read)"}
+		)
 	return errors
 #endregion

@@ -45,11 +45,11 @@ class Span:
 	## Where it starts in its block's text.
 	var offset := 0
 
-	func _init(text_: String, line_: int, block_: int, section_: int) -> void:
-		text = text_
-		line = line_
-		block = block_
-		section = section_
+	func _init(with_text: String, at_line: int, in_block: int, in_section: int) -> void:
+		text = with_text
+		line = at_line
+		block = in_block
+		section = in_section
 
 
 ## A pipe table.
@@ -99,8 +99,8 @@ var _list_item := RegEx.create_from_string("^\\s*([-*+]|\\d+\\.)\\s")
 var _marker := RegEx.create_from_string("^\\s*<!--\\s*docs:\\s*(.*?)\\s*(-->)?\\s*$")
 
 
-func _init(path_: String, text: String) -> void:
-	path = path_
+func _init(file_path: String, text: String) -> void:
+	path = file_path
 	_parse(text.split("\n"))
 
 
@@ -122,6 +122,12 @@ static func _is_word(character: String) -> bool:
 		or (code >= 97 and code <= 122)
 		or (code > 127 and character.to_lower() == character and character.to_upper() != character)
 	)
+
+
+## How many line breaks [param text] has before [param index] (String.count's "to" of 0 means
+## the end).
+static func lines_before(text: String, index: int) -> int:
+	return text.substr(0, index).count("\n")
 
 
 ## The text with every code span's content blanked out (same length), so that punctuation
@@ -307,7 +313,9 @@ func _add_block(text: String, line: int, section: int, marker: String) -> void:
 		if close < 0:
 			break
 		var inner := text.substr(index + ticks, close - index - ticks).replace("\n", " ")
-		var span := Span.new(inner.strip_edges(), line + text.count("\n", 0, index), block_index, section)
+		var span := Span.new(
+			inner.strip_edges(), line + lines_before(text, index), block_index, section
+		)
 		span.sentence = _sentence(text, masked, index)
 		span.before = text.substr(previous_end, index - previous_end)
 		span.offset = index
@@ -316,14 +324,16 @@ func _add_block(text: String, line: int, section: int, marker: String) -> void:
 		index = close + ticks
 	for found in _link.search_all(masked):
 		var target := text.substr(found.get_start(2), found.get_end(2) - found.get_start(2))
-		var link := Span.new(target, line + text.count("\n", 0, found.get_start()), block_index, section)
+		var link := Span.new(
+			target, line + lines_before(text, found.get_start()), block_index, section
+		)
 		link.sentence = _sentence(text, masked, found.get_start())
 		links.append(link)
 	for pattern: RegEx in [_bold, _italic]:
 		for found in pattern.search_all(masked):
 			var term := Span.new(
 				found.get_string(1).replace("\n", " "),
-				line + text.count("\n", 0, found.get_start()),
+				line + lines_before(text, found.get_start()),
 				block_index,
 				section
 			)
