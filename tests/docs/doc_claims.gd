@@ -184,7 +184,7 @@ func check_controls(doc: MarkdownDoc, table: MarkdownDoc.Table) -> PackedStringA
 		if not listed.has(action):
 			problems.append(
 				(
-					"%s:%d: the controls table has no row for the action `%s`"
+					"%s:%d: the controls table has no row for `%s` (an action the player registers)"
 					% [doc.path, table.line, action]
 				)
 			)

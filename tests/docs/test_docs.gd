@@ -203,10 +203,13 @@ func _problems(text: String, path: String = "fixture.md") -> PackedStringArray:
 func _assert_one(problems: PackedStringArray, line: int, says: String, what: String) -> void:
 	assert_eq(problems.size(), 1, "%s: one problem (%s)" % [what, "\n".join(problems)])
 	if problems.size() == 1:
-		assert_string_contains(
-			problems[0], "fixture.md:%d: " % line, "%s: the file and line" % what
-		)
-		assert_string_contains(problems[0], says, what)
+		_assert_has(problems[0], "fixture.md:%d: " % line, what + ": the file and line")
+		_assert_has(problems[0], says, what)
+
+
+## Asserts [param text] contains [param part].
+func _assert_has(text: String, part: String, what: String) -> void:
+	assert_true(text.contains(part), "%s: '%s' in:\n%s" % [what, part, text])
 
 
 func test_a_block_that_does_not_compile_fails_at_its_line() -> void:
@@ -343,19 +346,15 @@ func test_a_controls_table_agrees_with_the_input_map() -> void:
 		text += "| " + " | ".join(row) + " |\n"
 	assert_eq(_problems(text), PackedStringArray(), "USING.md's table")
 	var wrong := "\n".join(_problems(text.replace("| Roll | Q | Y |", "| Roll | R | Y |")))
-	assert_string_contains(wrong, "fixture.md:11: R is not bound to roll", "a wrong key")
-	assert_string_contains(
-		wrong, "fixture.md:1: the controls table does not show `roll`'s binding Q"
-	)
+	_assert_has(wrong, "fixture.md:11: R is not bound to roll", "a wrong key")
+	_assert_has(wrong, "fixture.md:1: the controls table does not show `roll`'s binding Q", "Q")
 	var problems := _problems(text.replace("| Run | Shift | L3 | `run` |\n", ""))
 	assert_eq(problems.size(), 1, "a missing row: %s" % "\n".join(problems))
-	assert_string_contains(
-		"\n".join(problems), "fixture.md:1: the controls table has no row for the action `run`"
-	)
+	_assert_has("\n".join(problems), "fixture.md:1: the controls table has no row for `run`", "row")
 	problems = _problems(
 		text.replace("| Slide (while running) | X |", "| Slide (while running) | |")
 	)
-	assert_string_contains("\n".join(problems), "does not show `slide`'s binding X")
+	_assert_has("\n".join(problems), "does not show `slide`'s binding X", "a missing key")
 
 
 func test_counts_agree_with_the_code() -> void:
@@ -415,9 +414,9 @@ func test_a_list_of_the_templates_files_names_each_of_them() -> void:
 	var paragraph := packaging.substr(at, packaging.find("\n\n", at) - at) + "\n"
 	assert_eq(_problems(paragraph), PackedStringArray(), "PACKAGING.md's list")
 	var missing := "\n".join(_problems(paragraph.replace("`LICENSE`, ", "")))
-	assert_string_contains(missing, "fixture.md:2: the template holds `LICENSE`")
+	_assert_has(missing, "fixture.md:2: the template holds `LICENSE`", "a file left out")
 	var extra := "\n".join(_problems(paragraph.replace("`icon.svg`", "`icon.svg`, `tools/`")))
-	assert_string_contains(extra, "`tools/` is not in the template")
+	_assert_has(extra, "`tools/` is not in the template", "a folder it lacks")
 
 
 #endregion
@@ -501,7 +500,7 @@ func test_reverting_the_ultra_state_doc_example_fails() -> void:
 	var path := CLASS_DOCS[0]
 	var source := FileAccess.get_file_as_string(path)
 	var fixed := "##     var body := entity as CharacterBody3D\n"
-	assert_string_contains(source, fixed, "UltraState's example declares its body")
+	_assert_has(source, fixed, "UltraState's example declares its body")
 	var lines := source.replace(fixed, "").split("\n")
 	var snippets: Array[Dictionary] = []
 	# The reverted doc, read as the suite reads the file.
@@ -517,8 +516,7 @@ func test_reverting_the_ultra_state_doc_example_fails() -> void:
 		var problems := DocsChecker.compile_problems(
 			snippets[0], _facts.compile(str(snippets[0]["source"]))
 		)
-		assert_string_contains(
-			"\n".join(problems), ":14: the GDScript block does not compile", "at the line of `body`"
-		)
-		assert_string_contains("\n".join(problems), 'Identifier "body" not declared')
+		var said := "\n".join(problems)
+		_assert_has(said, ":14: the GDScript block does not compile", "at the line of `body`")
+		_assert_has(said, 'Identifier "body" not declared', "the parser's message")
 #endregion
