@@ -225,8 +225,8 @@ func _read_code() -> void:
 	for path in files:
 		if not CODE_SUFFIXES.has(path.get_extension()) and path != "Makefile":
 			continue
-		if path.begins_with("tests/docs/"):
-			continue  # the docs check itself: its fixtures name what does not exist
+		if path.begins_with("tests/docs/") or path.begins_with("docs/"):
+			continue  # the docs check's fixtures, the listings' prose: not names of the code
 		var text := FileAccess.get_file_as_string("res://" + path)
 		chunks.append(text)
 		for found in word.search_all(text):
