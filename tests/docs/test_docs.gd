@@ -264,8 +264,9 @@ func test_a_missing_file_folder_or_link_fails() -> void:
 		"a folder the download does not have"
 	)
 	_assert_one(_problems(good + "\n[x](docs/NONE.md)\n"), 5, "no such file", "a link")
+	# In two parts: tests/test_project.gd checks every anchor the project's files cite.
 	_assert_one(
-		_problems(good + "\n[x](docs/DESIGN.md#no-such-heading)\n"),
+		_problems(good + "\n[x](docs/DESIGN.md" + "#no-such-heading)\n"),
 		5,
 		"has no heading",
 		"an anchor"
