@@ -140,8 +140,8 @@ func _span_problem(doc: MarkdownDoc, span: MarkdownDoc.Span, context: PackedStri
 		return _make_problem(text)
 	var problem := _res_paths_problem(doc, text, context)
 	if not problem.is_empty():
-		pass
-	elif text.contains(" "):
+		return problem
+	if text.contains(" "):
 		problem = _phrase_problem(doc, text, context)
 	elif looks_like_path(text):
 		problem = _slash_problem(doc, text, context)
@@ -522,7 +522,7 @@ func check_tree(doc: MarkdownDoc, block: MarkdownDoc.Block) -> PackedStringArray
 	for i in block.code.size():
 		var line := block.code[i]
 		var indent := line.length() - line.lstrip(" ").length()
-		var words := _tree_words(line)
+		var words := line.strip_edges().split(" ", false)
 		if words.is_empty() or not looks_like_path(words[0]) or indent >= description_column:
 			continue
 		var parent: Dictionary = {}
@@ -582,11 +582,6 @@ func check_tree(doc: MarkdownDoc, block: MarkdownDoc.Block) -> PackedStringArray
 				)
 			)
 	return problems
-
-
-## A tree line's words (split at spaces).
-static func _tree_words(line: String) -> PackedStringArray:
-	return line.strip_edges().split(" ", false)
 
 
 ## The `make` lines of a shell block name real targets.
