@@ -30,7 +30,7 @@ RUNNER_BASE := tests/framework/selected/project_test_base.gd
 	replay-check rerun make-player editor editor-shot clean package package-check asset-library-branch
 
 help:
-	@sed -n '2,9p' Makefile | sed 's/^# *//'
+	@sed -n '2,10p' Makefile | sed 's/^# *//'
 
 ## Set-up -------------------------------------------------------------------
 $(VENV)/.installed: requirements.txt
