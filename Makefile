@@ -150,10 +150,10 @@ editor-shot: setup
 		$(GODOT_SH) --gfx --path . --editor --rendering-driver opengl3 --script res://tools/editor_shot.gd \
 		2>&1 | grep -E 'ultraversal|ERROR' | grep -v 'at exit' || true
 
-# Re-runs a replay through the real player (REPLAY=<file> [SET="res://x.tres:prop=value …"]):
+# Re-runs a replay through the real player (REPLAY=<file> [SET="res://<file>.tres:<property>=<value> …"]):
 # prints RERUN frames=… max_deviation=… first_divergence=… and writes <file>_rerun.uvreplay.
 rerun: setup
-	@[ -n "$(REPLAY)" ] || { echo "usage: make rerun REPLAY=<file> [SET=\"res://path.tres:property=value …\"]"; exit 2; }
+	@[ -n "$(REPLAY)" ] || { echo "usage: make rerun REPLAY=<file> [SET=\"res://<file>.tres:<property>=<value> …\"]"; exit 2; }
 	@$(GODOT_SH) --fixed --headless --path . -s res://addons/ultraversal/replay/ultra_rerun_main.gd \
 		-- "$(abspath $(REPLAY))" $(SET) 2>&1 | grep -E '^(RERUN|ERROR|SCRIPT ERROR)'; exit $${PIPESTATUS[0]}
 

@@ -1,9 +1,12 @@
 extends ProjectTest
 ## Tutorial 09 headless: a vault refused at the ridge is in the debug replay, with the ray that
-## refused it, and the replay opens at that frame with the overlay describing the ray.
+## refused it, and the replay opens at that frame with the overlay describing the ray; re-run
+## with a steeper limit, the same input vaults the ridge.
 
 const SCENE := "res://tutorials/09_replay_and_debugging/replay_tutorial.tscn"
 const Tutorial := preload("res://tutorials/09_replay_and_debugging/replay_tutorial.gd")
+const UltraRerun := preload("res://addons/ultraversal/replay/ultra_rerun.gd")
+const UltraRerunTrack := preload("res://addons/ultraversal/replay/ultra_rerun_track.gd")
 
 var tutorial: Tutorial
 var states: Array[String] = []
@@ -70,3 +73,31 @@ func test_the_box_beside_it_is_vaulted() -> void:
 	await step_physics(5)
 	await _jump_at_the_ridge()
 	assert_has(states, "Vaulting", "the same jump vaults the box: %s" % [states])
+
+
+func test_what_if_a_steeper_limit_turns_the_refused_vault_into_a_vault() -> void:
+	await _jump_at_the_ridge()
+	assert_false(states.has("Vaulting"), "refused at the ridge (the control): %s" % [states])
+	var jumps := states.count("Jumping")
+	var result: UltraRerun.Result = await tutorial.rerun_with_steeper_vaults()
+	DirAccess.remove_absolute(Tutorial.SAVED_REPLAY)
+	assert_eq(result.error, "")
+	var recorded := tutorial.player.get_node("ReplayRecorder") as UltraReplayRecorder
+	var track := recorded.get_rerun_track()
+	var take_off := _first_frame_in(track, "Jumping")
+	assert_gt(take_off, 0)
+	assert_eq(_first_frame_in(track, "Vaulting"), -1)
+	var vault := _first_frame_in(result.replay.rerun, "Vaulting")
+	assert_gt(vault, take_off, "re-run: a vault after the take-off")
+	# The body parts from the recording when the vault begins (the Vault ability, acting from
+	# the frame after the take-off, first finds its way free there).
+	assert_eq(result.first_divergence, vault, "the runs part where the vault begins")
+	assert_lte(result.deviations[vault - 1], 0.0, "the same run before")
+	assert_eq(states.count("Jumping"), jumps, "the scene's own player ignored the re-run's keys")
+
+
+static func _first_frame_in(track: UltraRerunTrack, state: String) -> int:
+	for i in track.frame_count():
+		if track.state(i) == state:
+			return i
+	return -1

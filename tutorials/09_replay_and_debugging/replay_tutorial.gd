@@ -1,15 +1,24 @@
 extends Node3D
 ## Tutorial 09's scene: two obstacles of the same height — a box you can vault and a 45° ridge you
 ## cannot — and the player with its debug replay. Jump at the ridge, then find out why no vault
-## happened: live with F4, in the replay with F5, or in the editor's Replay dock after F6.
+## happened: live with F4, in the replay with F5, or in the editor's Replay dock after F6; then
+## ask "what if?": re-run the same input with the Vault ability's steepness limit raised
+## ([method rerun_with_steeper_vaults]) and the refused vault becomes a vault.
 
 const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
 const UltraReplayData := preload("res://addons/ultraversal/replay/ultra_replay_data.gd")
 const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
+const UltraReplayFile := preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
+const UltraRerun := preload("res://addons/ultraversal/replay/ultra_rerun.gd")
 const PLAYER := preload("res://scenes/player/player.tscn")
 const GRID := preload("res://scenes/materials/grid.gdshader")
 ## Where [method save_replay] writes the replay (F6 writes timestamped files next to it).
 const SAVED_REPLAY := "user://replays/tutorial_09.uvreplay"
+## The "what if?" change: the Vault ability accepts surfaces up to 50° (its default: 30°), as
+## typed in the inspector on Player → Abilities → Vault → Max Surface Steepness.
+const STEEPER_VAULTS := (
+	"res://scenes/player/player.tscn:Abilities/Vault:" + "max_surface_steepness=0.8727"
+)
 ## Where the obstacles' near faces are, along −Z from the start.
 const EDGE_Z := -1.4
 const HELP := (
@@ -22,6 +31,8 @@ const HELP := (
 
 ## The player.
 var player: ParkourPlayer
+## The last re-run of [method rerun_with_steeper_vaults] ([code]null[/code] before one).
+var last_rerun: UltraRerun.Result
 
 @onready var _help: RichTextLabel = %Help
 
@@ -52,6 +63,9 @@ func tour_steps() -> Array[Dictionary]:
 		},
 		{"hold": ["move_forward"], "frames": 40},
 		{"call": "save_replay"},
+		# What if the vault took steeper surfaces? The same input, re-run (85 frames).
+		{"call": "rerun_with_steeper_vaults"},
+		{"wait": 100},
 		{"call": "open_replay_at_the_jump"},
 		{"wait": 2},
 		{
@@ -72,6 +86,28 @@ func draw_casts_on() -> void:
 func save_replay() -> String:
 	var recorder := player.get_node("ReplayRecorder") as UltraReplayRecorder
 	return recorder.save_replay(SAVED_REPLAY)
+
+
+## Saves the replay and re-runs it with [constant STEEPER_VAULTS] (what the Replay dock's
+## "Re-run with the current values" does once the value is raised in the inspector, and
+## [code]make rerun[/code] on the command line); prints the re-run's line and returns it. The
+## re-run presses the recorded keys: this scene's player ignores them meanwhile.
+func rerun_with_steeper_vaults() -> UltraRerun.Result:
+	var loaded := UltraReplayFile.load_file(save_replay())
+	if loaded.replay == null:
+		push_warning(loaded.error)
+		return null
+	var receive := player.get_node("Abilities/ReceiveInput") as UltraAbility
+	var was_enabled := receive.is_enabled()
+	if was_enabled:
+		receive.disable_ability(receive)
+	last_rerun = await UltraRerun.run(get_tree(), loaded.replay, [STEEPER_VAULTS])
+	if was_enabled:
+		receive.enable_ability(receive)
+	print(
+		"tutorial 09: " + (last_rerun.line() if last_rerun.error.is_empty() else last_rerun.error)
+	)
+	return last_rerun
 
 
 ## Plays the debug replay back (what F5 does), stops at the frame of the refused vault, shows the

@@ -42,6 +42,10 @@ const GROUP := &"ultra_replay_recorder"
 ## The most events kept for one frame (more in one frame are dropped).
 const MAX_EVENTS := 16
 
+## A seed every recorder entering the tree takes as its [member random_seed] while it is not 0
+## (a re-run sets it to the recorded one while it adds the scene).
+static var rerun_seed := 0
+
 # The held actions of the physics frame _held_frame (shared by every recorder; read, never changed).
 static var _held: Array = []
 static var _held_frame := -1
@@ -116,7 +120,9 @@ func _get_configuration_warnings() -> PackedStringArray:
 func _enter_tree() -> void:
 	if Engine.is_editor_hint():
 		return
-	if random_seed == 0:
+	if rerun_seed != 0:
+		random_seed = rerun_seed
+	elif random_seed == 0:
 		random_seed = randi_range(1, 999999999)
 	seed(random_seed)
 
@@ -124,8 +130,7 @@ func _enter_tree() -> void:
 func _ready() -> void:
 	if Engine.is_editor_hint():
 		return
-	if record_rerun:
-		get_tree().physics_frame.connect(_on_physics_frame_started)
+	get_tree().physics_frame.connect(_on_physics_frame_started)
 	add_to_group(GROUP)
 	process_physics_priority = PHYSICS_PRIORITY
 	replay.capacity = capacity
@@ -434,6 +439,9 @@ func _held_actions() -> Array:
 func _on_physics_frame_started() -> void:
 	if not is_instance_valid(entity) or (_track == null and not rerun_unavailable.is_empty()):
 		return
+	if not record_rerun:
+		_end_track("it was recorded with Record Rerun off")
+		return
 	if not recording:
 		if _track != null:
 			_end_track("recording was paused at frame %d" % _track.frame_count())
@@ -451,11 +459,11 @@ func _on_physics_frame_started() -> void:
 	_look_at_start = _look_of(entity)
 
 
-# The track begins at the first physics frame: the scene is the entity's top node under the
-# root (the running scene, or one added beside it), loaded from a file.
+# The track begins at the first physics frame: the scene is the entity's top node under its
+# viewport (the running scene, one added beside it, or a re-run's), loaded from a file.
 func _begin_track() -> void:
 	var top := entity as Node
-	while top.get_parent() != null and top.get_parent() != get_tree().root:
+	while top.get_parent() != null and not top.get_parent() is Viewport:
 		top = top.get_parent()
 	if top.scene_file_path.is_empty():
 		_end_track("its scene was built in code (no scene file to load again)")

@@ -11,9 +11,10 @@ extends RefCounted
 ## [/codeblock]
 ## Only a recording that holds a re-run track (UltraRerunTrack: recorded from its scene's start)
 ## can be re-run; any other is refused with the reason ([member Result.error]). A change is
-## [code]res://path.tres:property=value[/code] (a resource's property: loaded, set, and set
-## back after the run) or [code]res://path.tscn:Node/Path:property=value[/code] (a node's property
-## in the scene run, or in every instance of that scene in it: [code].[/code] is its root); the
+## [code]res://<file>.tres:<property>=<value>[/code] (a resource's property: loaded, set, and
+## set back after the run) or [code]res://<file>.tscn:<Node/Path>:<property>=<value>[/code] (a
+## node's property in the scene run, or in every instance of that scene in it: [code].[/code] is
+## its root; a node the scene adds when it is ready is changed then); the
 ## property may be an indexed path ([code]left_hand_rays:position:y[/code]). The value is a
 ## GDScript literal ([code]5.5[/code], [code]true[/code], [code]Vector3(0, 1.6, 0)[/code],
 ## [code]"text"[/code]; a bare word is text), converted to the property's type.
@@ -96,8 +97,9 @@ class _Restore:
 	var value: Variant
 
 
-## Re-runs [param replay] in [param tree] (a fresh instance of its scene under the root, removed
-## afterwards) with [param changes] on top of those it was recorded with; a coroutine: await it.
+## Re-runs [param replay] in [param tree] (a fresh instance of its scene in a viewport of its
+## own world under the root, removed afterwards) with [param changes] on top of those it was
+## recorded with; a coroutine: await it.
 static func run(tree: SceneTree, replay: UltraReplay, changes: Array = []) -> Result:
 	var result := Result.new()
 	if replay == null or replay.rerun == null:
@@ -129,12 +131,35 @@ static func run(tree: SceneTree, replay: UltraReplay, changes: Array = []) -> Re
 		return result
 	var restores: Array[_Restore] = []
 	var scene := packed.instantiate()
-	result.error = _apply_changes(parsed, track.scene, scene, restores)
+	# Nodes a scene adds when it is ready (a tutorial adds its player) are changed after it is;
+	# the others before, as an edited scene file would have them.
+	var later: Array[Change] = []
+	result.error = _apply_changes(parsed, track.scene, scene, restores, later)
+	if not result.error.is_empty():
+		scene.free()
+		_restore(restores)
+		return result
+	var clock := FrameEnd.new()
+	tree.root.add_child(clock)
+	# A world of its own: whatever else is in the tree (a game, the editor) does not touch it.
+	var world := SubViewport.new()
+	world.name = "Rerun"
+	world.own_world_3d = true
+	world.render_target_update_mode = SubViewport.UPDATE_DISABLED
+	tree.root.add_child(world)
+	_release(track)
+	UltraReplayRecorder.rerun_seed = track.random_seed
+	seed(track.random_seed)
+	world.add_child(scene)
+	UltraReplayRecorder.rerun_seed = 0
+	result.error = _apply_changes(later, track.scene, scene, restores)
 	var entity := scene.get_node_or_null(track.entity) as Node3D
 	if result.error.is_empty() and entity == null:
 		result.error = "its body %s is not in %s" % [track.entity, track.scene]
 	if not result.error.is_empty():
-		scene.free()
+		tree.root.remove_child(world)
+		world.free()
+		clock.free()
 		_restore(restores)
 		return result
 	var recorder := _recorder_for(scene, entity)
@@ -142,16 +167,10 @@ static func run(tree: SceneTree, replay: UltraReplay, changes: Array = []) -> Re
 	recorder.rerun_capacity = 0
 	recorder.record_rerun = true
 	recorder.recording = true
-	recorder.random_seed = track.random_seed
 	var all_changes := PackedStringArray()
 	for change in parsed:
 		all_changes.append(change.text)
 	recorder.rerun_changes = all_changes
-	var clock := FrameEnd.new()
-	tree.root.add_child(clock)
-	_release(track)
-	seed(track.random_seed)
-	tree.root.add_child(scene)
 	var count := track.frame_count()
 	if count > 0:
 		_feed(track, 0, entity)
@@ -185,8 +204,8 @@ static func run(tree: SceneTree, replay: UltraReplay, changes: Array = []) -> Re
 			"changes": Array(all_changes),
 		}
 		result.replay = snapshot
-	tree.root.remove_child(scene)
-	scene.free()
+	tree.root.remove_child(world)
+	world.free()
 	clock.free()
 	_restore(restores)
 	return result
@@ -203,7 +222,7 @@ static func output_path(path: String) -> String:
 static func parse_change(text: String, error: Array[String] = []) -> Change:
 	var equals := text.find("=")
 	if not text.begins_with("res://") or equals < 0:
-		return _fail(error, "change '%s': expected res://file:property=value" % text)
+		return _fail(error, "change '%s': expected res://<file>:<property>=<value>" % text)
 	var target := text.substr(0, equals)
 	var parts := target.trim_prefix("res://").split(":")
 	var change := Change.new()
@@ -218,9 +237,9 @@ static func parse_change(text: String, error: Array[String] = []) -> Change:
 				% [
 					text,
 					(
-						"res://scene.tscn:Node/Path:property=value"
+						"res://<file>.tscn:<Node/Path>:<property>=<value>"
 						if is_scene
-						else "res://resource.tres:property=value"
+						else "res://<file>.tres:<property>=<value>"
 					)
 				]
 			)
@@ -244,8 +263,14 @@ static func _parse_value(text: String) -> Variant:
 	return value
 
 
+## Applies [param changes] to the resources and to [param scene]'s nodes; with [param later],
+## the changes of nodes not there yet go into it instead of failing.
 static func _apply_changes(
-	changes: Array[Change], scene_path: String, scene: Node, restores: Array[_Restore]
+	changes: Array[Change],
+	scene_path: String,
+	scene: Node,
+	restores: Array[_Restore],
+	later: Variant = null
 ) -> String:
 	for change in changes:
 		var targets: Array[Object] = []
@@ -264,13 +289,20 @@ static func _apply_changes(
 				for node in scene.find_children("*", "", true, false):
 					if node.scene_file_path == change.file:
 						roots.append(node)
-			if roots.is_empty():
-				return "change '%s': %s is not in %s" % [change.text, change.file, scene_path]
 			for root in roots:
 				var node := root.get_node_or_null(change.node)
 				if node == null:
-					return "change '%s': no node %s in %s" % [change.text, change.node, change.file]
+					roots.clear()
+					break
 				targets.append(node)
+			if roots.is_empty() and later is Array:
+				(later as Array).append(change)
+				continue
+			if roots.is_empty():
+				return (
+					"change '%s': no node %s in %s (in %s)"
+					% [change.text, change.node, change.file, scene_path]
+				)
 		for target in targets:
 			var problem := _set_property(target, change, restores)
 			if not problem.is_empty():
@@ -361,7 +393,7 @@ static func _restore(restores: Array[_Restore]) -> void:
 			restore.target.set_indexed(restore.property, restore.value)
 
 
-## The scene's recorder of [param entity], or a new one on it (not yet in the tree).
+## The scene's recorder of [param entity], or a new one added to the scene.
 static func _recorder_for(scene: Node, entity: Node3D) -> UltraReplayRecorder:
 	for node in scene.find_children("*", "UltraReplayRecorder", true, false):
 		var own := node as UltraReplayRecorder

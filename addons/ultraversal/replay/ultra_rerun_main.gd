@@ -22,7 +22,7 @@ func _init() -> void:
 func _run() -> void:
 	var arguments := OS.get_cmdline_user_args()
 	if arguments.is_empty():
-		_refuse("usage: -- <replay path> [res://file:property=value …]", 2)
+		_refuse("usage: -- <replay path> [res://<file>:<property>=<value> …]", 2)
 		return
 	var path := arguments[0]
 	var loaded := UltraReplayFile.load_file(path)

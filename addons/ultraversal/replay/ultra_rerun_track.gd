@@ -33,8 +33,8 @@ const VELOCITY_TOLERANCE := 1e-3
 var scene := ""
 ## The recorded body, relative to the scene's root.
 var entity := NodePath()
-## The changes the scene was run with ([code]res://path.tres:property=value[/code] or
-## [code]res://path.tscn:Node/Path:property=value[/code]); a re-run applies them first.
+## The changes the scene was run with ([code]res://<file>.tres:<property>=<value>[/code] or
+## [code]res://<file>.tscn:<Node/Path>:<property>=<value>[/code]); a re-run applies them first.
 var changes := PackedStringArray()
 ## The global random numbers' seed the run began with.
 var random_seed := 0
