@@ -162,7 +162,9 @@ func apply_channels_now() -> void:
 		head.look_angle = look_angle if look_angle.is_finite() else Vector2.ZERO
 	# World → the skeleton's space in metres (the limbs' targets), whatever its scale.
 	var to_skeleton := skeleton.global_transform.affine_inverse()
-	to_skeleton = to_skeleton.scaled(Vector3.ONE / UltraModelAnimator.units_per_metre(skeleton))
+	var units := UltraModelAnimator.units_per_metre(skeleton)
+	if units != 1.0:
+		to_skeleton = to_skeleton.scaled(Vector3.ONE / units)
 	if not to_skeleton.is_finite():
 		return
 	_apply_limb(left_arm, to_skeleton, values.left_hand_position, values.left_elbow_y_rotation)
