@@ -108,14 +108,17 @@ static func solve(
 		joint_spin_angle = 0.0
 	if not is_finite(core_yaw):
 		core_yaw = 0.0
-	## Q_limb rotates DOWN onto v_limb
-	var q_limb := shortest_arc(DOWN, limb_dir)
+	## Q_limb rotates DOWN onto v_limb (shortest_arc(DOWN, v_limb), inlined:
+	## axis DOWN × v_limb = (−v.z, 0, v.x), w = 1 + DOWN · v_limb = 1 − v.y)
+	var q_limb := Quaternion(Vector3.BACK, PI)
+	if limb_dir.y < 0.999999:
+		q_limb = Quaternion(-limb_dir.z, 0.0, limb_dir.x, 1.0 - limb_dir.y).normalized()
 	## Q_spin rotates about v_limb by joint_spin_angle
 	var q_spin := Quaternion(limb_dir, joint_spin_angle)
-	## Q_root_twist rotates about DOWN by core_yaw
-	var q_root_twist := Quaternion(DOWN, core_yaw)
+	## Q_root_twist rotates about DOWN by core_yaw (built inverted: by −core_yaw)
+	var q_root_twist_inverse := Quaternion(DOWN, -core_yaw)
 	## v' = Q_root_twist⁻¹ · v_limb_bend, v'' = Q_limb · v', v''' = Q_spin · v''
-	var v_bend := q_spin * (q_limb * (q_root_twist.inverse() * bend))
+	var v_bend := q_spin * (q_limb * (q_root_twist_inverse * bend))
 	# Only v'''s part perpendicular to the limb, at unit length, keeps both bone lengths exact.
 	var bend_dir := v_bend - limb_dir * limb_dir.dot(v_bend)
 	if bend_dir.length_squared() < _TINY_SQUARED:
