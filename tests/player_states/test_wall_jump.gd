@@ -180,3 +180,47 @@ func test_jump_while_wall_jumping_towards_a_wall_neither_errs_nor_jumps_again() 
 	assert_eq(states.count("WallJumping"), 1, "no second wall jump at once: %s" % [states])
 	assert_eq(reported_errors.size(), 0, "no state machine error: %s" % [reported_errors])
 	assert_no_engine_errors()
+
+
+## Runs at a 5 m wall (its face 2.5 m ahead), jumps, and taps jump again on the jump's frames in
+## [param taps] (1: the first frame of Jumping); returns on which of them the wall jump was
+## decided (−1: none).
+func _jump_at_a_wall(taps: Array[int]) -> int:
+	if player != null:
+		player.free()
+		player = null
+	level.free()
+	level = add_node(LevelBuilder.new()) as LevelBuilder
+	states.clear()
+	level.add_floor()
+	add_wall(5.0, -2.5)
+	await spawn(Vector3.ZERO)
+	hold(&"move_forward")
+	await step_physics(10)
+	await tap(&"jump")
+	hold(&"move_forward")
+	for frame in range(1, 70):
+		if taps.has(frame):
+			tap(&"jump")
+		await step_physics(1)
+		if state() == "WallJumping":
+			release_all()
+			return frame
+	release_all()
+	return -1
+
+
+func test_a_wall_jump_pressed_4_frames_before_the_wall_is_in_reach_jumps_off_it() -> void:
+	var every: Array[int] = []
+	for frame in range(2, 70, 2):
+		every.append(frame)
+	var in_reach := await _jump_at_a_wall(every)
+	assert_gt(in_reach, 13, "the wall comes in reach during the jump: %s" % [states])
+	var pushed := await _jump_at_a_wall([in_reach - 4] as Array[int])
+	assert_eq(
+		pushed, in_reach, "pressed 4 frames early, it wall-jumps once in reach: %s" % [states]
+	)
+	# Control: pressed too early (beyond the buffer's window) it does not.
+	var early := await _jump_at_a_wall([in_reach - 12] as Array[int])
+	assert_eq(early, -1, "pressed 12 frames early: forgotten (%s)" % [states])
+	assert_no_engine_errors()
