@@ -50,6 +50,8 @@ var _global_classes := {}
 var _autoloads := {}
 var _ignored: PackedStringArray = []
 var _members := {}
+## A static variable's declaration: [code]static var name[/code] at the start of a line.
+var _static_var := RegEx.create_from_string("(?m)^static var ([A-Za-z_][A-Za-z0-9_]*)")
 var _native_methods := {}
 var _counts := {}
 var _names := {}
@@ -357,6 +359,9 @@ func members_of(type: String) -> Dictionary:
 				members[constant] = (
 					constants[constant] if constants[constant] is Dictionary else true
 				)
+			# Static variables are in no list Godot gives: read them from the source.
+			for found in _static_var.search_all(script.source_code):
+				members[found.get_string(1)] = true
 			native = script.get_instance_base_type()
 			script = script.get_base_script()
 	if not native.is_empty() and ClassDB.class_exists(native):

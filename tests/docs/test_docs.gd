@@ -25,7 +25,7 @@ const REVERTS: Array[Array] = [
 		"",
 	],
 	["README.md", "switch_state(Falling)              #", "switch_state(Falling             #"],
-	["CHANGELOG.md", "so the player's 18 abilities", "so the player's twenty abilities"],
+	["CHANGELOG.md", "so the player's 19 abilities", "so the player's twenty abilities"],
 	[
 		"docs/PACKAGING.md",
 		"(the Godot launcher, the test runner, the\ntour, screenshot, soak and check scripts, packaging)",
@@ -52,7 +52,7 @@ const REVERTS: Array[Array] = [
 	],
 	# A tree that leaves a folder out is reported at the line of the folder it lists (up to
 	# the fourth number of lines above the fix).
-	["docs/USING.md", "input/ level/ icons/", "input/ icons/", 4],
+	["docs/USING.md", "input/ level/ camera/", "input/ camera/", 4],
 	[
 		"README.md",
 		(
@@ -60,7 +60,7 @@ const REVERTS: Array[Array] = [
 			+ "at a checkpoint\n"
 		),
 		"",
-		16,
+		18,
 	],
 	[
 		"README.md",
