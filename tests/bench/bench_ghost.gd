@@ -21,7 +21,7 @@ const MANNEQUIN := preload("res://scenes/mannequin/mannequin.tscn")
 const CROWD := 24
 const FRAMES := 120
 const WARMUP_FRAMES := 20
-const ROUNDS := 5
+const ROUNDS := 9
 const GHOST_SECONDS := 3.0
 
 
@@ -44,6 +44,9 @@ func _initialize() -> void:
 
 func _run() -> void:
 	print("# Godot %s, %s" % [Engine.get_version_info()["string"], OS.get_processor_name()])
+	if FileAccess.file_exists("/proc/loadavg"):
+		# The two figures are differences of frame times: a busy machine makes them noisy.
+		print("# load average: %s" % FileAccess.get_file_as_string("/proc/loadavg").strip_edges())
 	UltraInputActions.ensure_registered()
 	var best_run := await _record_run()
 	print(
