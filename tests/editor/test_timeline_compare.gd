@@ -151,6 +151,9 @@ func test_a_refused_or_broken_rerun_says_why() -> void:
 
 
 func test_the_command_line_is_the_protocols() -> void:
+	var script := RerunClient.default_script()
+	assert_eq(script.get_file(), "ultra_rerun_main.gd")
+	assert_eq(script.get_base_dir(), "res://addons/ultraversal/replay", "beside the replay scripts")
 	var args := RerunClient.arguments("/p", "/r.uvreplay")
 	assert_eq(
 		Array(args),
@@ -161,7 +164,7 @@ func test_the_command_line_is_the_protocols() -> void:
 			"--path",
 			"/p",
 			"-s",
-			"res://addons/ultraversal/replay/ultra_rerun_main.gd",
+			RerunClient.default_script(),
 			"--",
 			"/r.uvreplay",
 		]

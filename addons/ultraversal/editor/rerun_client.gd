@@ -3,10 +3,11 @@ extends RefCounted
 ## The Replay dock's "Re-run with the current values": runs the re-run script in a second,
 ## headless Godot on a replay file and reads what it prints.
 ##
-## The re-run script ([constant SCRIPT]) feeds the replay's recorded input to the real player in
-## a fresh scene and writes a new replay beside the old one. The protocol, one line each:
+## The re-run script ([method default_script]) feeds the replay's recorded input to the real
+## player in a fresh scene and writes a new replay beside the old one. The protocol, one line
+## each:
 ## [codeblock]
-## <godot> --headless --fixed-fps 60 --path <project> -s <SCRIPT> -- <replay>
+## <godot> --headless --fixed-fps 60 --path <project> -s <the script> -- <replay>
 ## RERUN frames=<n> max_deviation=<metres> first_divergence=<frame or none>
 ## RERUN_OUT <absolute path of the new replay>          (exit code 0)
 ## RERUN_ERROR <reason>                                  (refused: exit code not 0)
@@ -17,8 +18,13 @@ extends RefCounted
 ## Emitted on the main thread when the re-run ended (or could not start).
 signal finished(result: Result)
 
-## The re-run script the second Godot runs.
-const SCRIPT := "res://addons/ultraversal/replay/ultra_rerun_main.gd"
+## A script of the replay folder, the re-run script's neighbour.
+const _REPLAY_FILE_SCRIPT: Script = preload("res://addons/ultraversal/replay/ultra_replay_file.gd")
+
+## The re-run script's file name: it sits beside the replay scripts, in the addon's
+## [code]replay/[/code] folder (wherever the addon is installed).
+const SCRIPT_NAME := "ultra_rerun_main.gd"
+
 ## The summary line's prefix.
 const SUMMARY_PREFIX := "RERUN "
 ## The new replay's line prefix.
@@ -57,9 +63,15 @@ class Result:
 ## Whether a re-run is running.
 var running := false
 ## The script the second Godot runs (a project may put its own re-run there).
-var script_path := SCRIPT
+var script_path := default_script()
 
 var _thread: Thread
+
+
+## The re-run script the second Godot runs: [constant SCRIPT_NAME] in the folder of the replay
+## scripts (the addon's [code]replay/[/code] folder, wherever the addon is installed).
+static func default_script() -> String:
+	return _REPLAY_FILE_SCRIPT.resource_path.get_base_dir().path_join(SCRIPT_NAME)
 
 
 ## Reads a re-run's [param output] (stdout and stderr, any other lines ignored) and its
@@ -99,10 +111,12 @@ static func parse(output: String, exit_code: int) -> Result:
 
 
 ## The second Godot's arguments for re-running [param replay_path] in the project at
-## [param project_dir] (both absolute) with [param script].
+## [param project_dir] (both absolute) with [param script] (default: [method default_script]).
 static func arguments(
-	project_dir: String, replay_path: String, script: String = SCRIPT
+	project_dir: String, replay_path: String, script: String = ""
 ) -> PackedStringArray:
+	if script.is_empty():
+		script = default_script()
 	return PackedStringArray(
 		[
 			"--headless",
@@ -120,7 +134,9 @@ static func arguments(
 
 ## Why [param replay_path] cannot be re-run from here ("" when it can): no file, or no re-run
 ## script in this project.
-static func unavailable_reason(replay_path: String, script: String = SCRIPT) -> String:
+static func unavailable_reason(replay_path: String, script: String = "") -> String:
+	if script.is_empty():
+		script = default_script()
 	if replay_path.is_empty():
 		return "re-run needs a replay file: open one (or save the game's span, then open it)"
 	if not FileAccess.file_exists(replay_path):
