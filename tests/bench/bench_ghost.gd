@@ -44,9 +44,10 @@ func _initialize() -> void:
 
 func _run() -> void:
 	print("# Godot %s, %s" % [Engine.get_version_info()["string"], OS.get_processor_name()])
-	if FileAccess.file_exists("/proc/loadavg"):
+	var loadavg := FileAccess.open("/proc/loadavg", FileAccess.READ)
+	if loadavg != null:
 		# The two figures are differences of frame times: a busy machine makes them noisy.
-		print("# load average: %s" % FileAccess.get_file_as_string("/proc/loadavg").strip_edges())
+		print("# load average: %s" % loadavg.get_line().strip_edges())
 	UltraInputActions.ensure_registered()
 	var best_run := await _record_run()
 	print(
