@@ -5,13 +5,19 @@ extends SceneTree
 ## [br]- [code]player_frame[/code]: one full player frame, microseconds, measured as
 ## [code]bench_player.gd[/code] does (a crowd of [constant CROWD] running players, minus the
 ## same level without them, over the crowd).
-## [br]- [code]player_frame_with_ghost[/code]: the same crowd, each player racing its own ghost:
-## an [UltraReplayGhost] (the mannequin with its meshes, translucent) posed every physics frame
-## from a model-only replay at the run time, as the course does.
-## [br]- [code]ghost_share_of_player_frame[/code]: what the ghost adds, in percent of
+## [br]- [code]ghost_frame[/code]: what one ghost adds to a frame, microseconds: an
+## [UltraReplayGhost] (the mannequin with its meshes, translucent) posed every physics frame
+## from a model-only replay at the run time, as the course does — the frame time of
+## [constant CROWD] ghosts posed every frame minus that of the same ghosts left still, over the
+## crowd.
+## [br]- [code]player_frame_with_ghost[/code]: [code]player_frame[/code] +
+## [code]ghost_frame[/code], a player racing its ghost.
+## [br]- [code]ghost_share_of_player_frame[/code]: [code]ghost_frame[/code] in percent of
 ## [code]player_frame[/code] (the goal: at most 15 %).
 ## [br]The ghosts' replay is 3 s of a real player's run (its pose every frame). Each figure is
-## the best of [constant ROUNDS] rounds, both in the same run. Run: [code]make bench[/code].
+## the best of [constant ROUNDS] rounds, all in the same run (the ghost measured on its own: a
+## difference of two crowds of players is too noisy on a shared machine). Run:
+## [code]make bench[/code].
 
 const BenchPlayer := preload("res://tests/bench/bench_player.gd")
 const BestRun := preload("res://scenes/levels/best_run.gd")
@@ -57,16 +63,15 @@ func _run() -> void:
 		)
 	)
 	var alone := INF
-	var raced := INF
+	var ghost_cost := INF
 	for round in ROUNDS:
-		var empty := await _frame_usec(0, null)
-		alone = minf(alone, maxf(await _frame_usec(CROWD, null) - empty, 0.0) / CROWD)
-		raced = minf(raced, maxf(await _frame_usec(CROWD, best_run) - empty, 0.0) / CROWD)
+		var empty := await _frame_usec(0)
+		alone = minf(alone, maxf(await _frame_usec(CROWD) - empty, 0.0) / CROWD)
+		ghost_cost = minf(ghost_cost, await _ghost_usec(best_run))
 	print("BENCH player_frame %.1f us" % alone)
-	print("BENCH player_frame_with_ghost %.1f us" % raced)
-	print(
-		"BENCH ghost_share_of_player_frame %.1f %%" % ((raced - alone) / maxf(alone, 0.01) * 100.0)
-	)
+	print("BENCH ghost_frame %.1f us" % ghost_cost)
+	print("BENCH player_frame_with_ghost %.1f us" % (alone + ghost_cost))
+	print("BENCH ghost_share_of_player_frame %.1f %%" % (ghost_cost / maxf(alone, 0.01) * 100.0))
 	quit()
 
 
@@ -94,23 +99,13 @@ func _record_run() -> UltraReplay:
 	return run
 
 
-## The mean frame time, microseconds, of a level with [param count] running players, each racing
-## a ghost of [param ghost_run] (none when [code]null[/code]).
-func _frame_usec(count: int, ghost_run: UltraReplay) -> float:
+## The mean frame time, microseconds, of a level with [param count] running players.
+func _frame_usec(count: int) -> float:
 	var level := Node3D.new()
 	root.add_child(level)
 	CourseGeometry.flat_floor(level, Vector2(400.0, 400.0))
-	var race := GhostRace.new()
-	level.add_child(race)
 	for i in count:
 		level.add_child(BenchPlayer.simulated_player(i, count))
-		if ghost_run != null:
-			var ghost := UltraReplayGhost.new()
-			ghost.model_scene = MANNEQUIN
-			ghost.position = Vector3((i - count * 0.5) * 3.0, 0.0, 150.0)
-			level.add_child(ghost)
-			ghost.replay = ghost_run
-			race.ghosts.append(ghost)
 	Input.action_press(UltraInputActions.MOVE_FORWARD)
 	Input.action_press(UltraInputActions.RUN)
 	for i in WARMUP_FRAMES:
@@ -124,3 +119,35 @@ func _frame_usec(count: int, ghost_run: UltraReplay) -> float:
 	root.remove_child(level)
 	level.free()
 	return float(elapsed) / FRAMES
+
+
+## What one ghost of [param ghost_run] posed every physics frame adds to a frame, microseconds:
+## [constant CROWD] ghosts, the frame time while a [GhostRace] poses them minus the frame time
+## while they stand still, over the crowd.
+func _ghost_usec(ghost_run: UltraReplay) -> float:
+	var level := Node3D.new()
+	root.add_child(level)
+	var race := GhostRace.new()
+	for i in CROWD:
+		var ghost := UltraReplayGhost.new()
+		ghost.model_scene = MANNEQUIN
+		ghost.position = Vector3((i - CROWD * 0.5) * 3.0, 0.0, 150.0)
+		level.add_child(ghost)
+		ghost.replay = ghost_run
+		race.ghosts.append(ghost)
+	for i in WARMUP_FRAMES:
+		await physics_frame
+	var start := Time.get_ticks_usec()
+	for i in FRAMES:
+		await process_frame
+	var still := float(Time.get_ticks_usec() - start) / FRAMES
+	level.add_child(race)
+	for i in WARMUP_FRAMES:
+		await physics_frame
+	start = Time.get_ticks_usec()
+	for i in FRAMES:
+		await process_frame
+	var posed := float(Time.get_ticks_usec() - start) / FRAMES
+	root.remove_child(level)
+	level.free()
+	return maxf(posed - still, 0.0) / CROWD
