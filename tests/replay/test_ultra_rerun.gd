@@ -303,6 +303,30 @@ func test_the_recorder_says_why_a_recording_cannot_be_re_run() -> void:
 	assert_string_contains(built_recorder.rerun_unavailable, "built in code")
 
 
+func test_a_game_with_more_actions_than_a_track_holds_re_runs_until_one_beyond_is_held() -> void:
+	# More actions than the masks tell apart: the project's own come first, the extra ones last.
+	var extra: Array[StringName] = []
+	for i in UltraRerunTrack.MAX_ACTIONS + 2:
+		var action := StringName("rerun_test_extra_%d" % i)
+		InputMap.add_action(action)
+		extra.append(action)
+	var recorder := _add_course()
+	await hold_for(&"move_forward", 10)
+	var track := recorder.get_rerun_track()
+	assert_not_null(track, "no action beyond the masks held yet: re-runnable (the control)")
+	assert_eq(recorder.rerun_unavailable, "")
+	assert_true(track.actions.has("move_forward"), "the project's actions are among the tracked")
+	var beyond := extra[extra.size() - 1]
+	assert_false(track.actions.has(String(beyond)))
+	await hold_for([&"move_forward", beyond], 3)
+	assert_null(recorder.get_rerun_track())
+	assert_string_contains(recorder.rerun_unavailable, String(beyond))
+	assert_string_contains(recorder.rerun_unavailable, "beyond the 63 input actions")
+	_remove_course()
+	for action in extra:
+		InputMap.erase_action(action)
+
+
 func test_changes_are_read_or_refused_with_a_message() -> void:
 	var error: Array[String] = []
 	var resource := UltraRerun.parse_change(

@@ -476,10 +476,9 @@ func _begin_track() -> void:
 	var names := PackedStringArray()
 	for action in _actions:
 		names.append(String(action))
+	# The project's own actions come first; a game with more than the masks hold can still be
+	# re-run while none of the others is held (checked every frame).
 	track.set_actions(names)
-	if names.size() > UltraRerunTrack.MAX_ACTIONS:
-		_end_track("the game has more than %d input actions" % UltraRerunTrack.MAX_ACTIONS)
-		return
 	track.start = start_of(entity, _server)
 	_track = track
 	_look_at_end = _look_of(entity)
@@ -509,6 +508,16 @@ func _track_frame_recorded() -> void:
 	if rerun_capacity > 0 and _track.frame_count() >= rerun_capacity:
 		_end_track("it is longer than the re-run capacity (%d frames)" % rerun_capacity)
 		return
+	var held := _held_actions()
+	var beyond := _track.untracked(held)
+	if not beyond.is_empty():
+		_end_track(
+			(
+				"the action %s, held at frame %d, is beyond the %d input actions a re-run tells apart"
+				% [beyond, _track.frame_count(), UltraRerunTrack.MAX_ACTIONS]
+			)
+		)
+		return
 	var turn := _look_at_start - _look_at_end
 	turn.x = wrapf(turn.x, -PI, PI)
 	_look_at_end = _look_of(entity)
@@ -517,7 +526,7 @@ func _track_frame_recorded() -> void:
 	if _server != null and _server.has_entity(entity):
 		state = _server.get_current_state(entity)
 	_track.push(
-		_track.mask_of(_held_actions()),
+		_track.mask_of(held),
 		turn,
 		entity.global_position,
 		body.velocity if body != null else Vector3.ZERO,

@@ -70,8 +70,8 @@ class Comparison:
 	var deviations := PackedFloat32Array()
 
 
-## Sets the actions the masks tell apart (at most [constant MAX_ACTIONS]; the rest are not
-## recorded). Call before the first [method push].
+## Sets the actions the masks tell apart (the first [constant MAX_ACTIONS]; the rest are not
+## recorded, see [method untracked]). Call before the first [method push].
 func set_actions(names: PackedStringArray) -> void:
 	actions = names.slice(0, MAX_ACTIONS)
 	_action_bit.clear()
@@ -87,6 +87,15 @@ func mask_of(held: Array) -> int:
 		if bit != null:
 			mask |= 1 << (bit as int)
 	return mask
+
+
+## The first of [param held] (action names) the masks do not tell apart, or [code]""[/code] when
+## they tell every one apart.
+func untracked(held: Array) -> String:
+	for action: Variant in held:
+		if not _action_bit.has(str(action)):
+			return str(action)
+	return ""
 
 
 ## The number of frames.
