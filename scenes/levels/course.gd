@@ -19,6 +19,12 @@ extends Node3D
 ## HUD shows the split against the best run: ahead or behind. A faster finish replaces the best
 ## run. A missing or damaged best-run file gives no ghost and a warning
 ## ([member best_run_warning]), never an error.
+## [br][br][code]K[/code] ([constant SWAP_CHARACTER], [method swap_character]) swaps the player
+## for the second character's ([member second_player_scene]: a skinned character of Godot's
+## humanoid convention, made with the project's own player maker) at the same place, looking the
+## same way, and back (a run in progress is called off). The best run and its ghost are the
+## first player's: the second character races the clock only (no ghost, its finishes are not
+## kept).
 ## [br][method tour_steps] is the scripted input that `make play` runs on a machine without a
 ## display (and the course test plays for a minute): a look at the options menu (Esc), a drop,
 ## a run, a skid, a crouch, a jump, a turn and a walk into a wall, then the parkour line
@@ -45,6 +51,9 @@ const RESTART_RUN := &"restart_run"
 const CLIMBING := preload("res://scenes/levels/parkour_climbing.gd")
 ## The action that shows or hides the best run's ghost (registered by the course: G).
 const TOGGLE_GHOST := &"toggle_ghost"
+## The action that swaps the player for the second character and back (registered by the
+## course: K).
+const SWAP_CHARACTER := &"swap_character"
 ## The best run's file and what it holds.
 const BestRun := preload("res://scenes/levels/best_run.gd")
 const UltraReplay := preload("res://addons/ultraversal/replay/ultra_replay.gd")
@@ -85,6 +94,10 @@ const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_
 ## The HUD label that shows the split at the last checkpoint.
 @export var split_label: Label
 
+@export_group("Second character")
+## The player scene [constant SWAP_CHARACTER] swaps in for the course's player (none: no swap).
+@export var second_player_scene: PackedScene
+
 ## The run's time so far (or its final time once finished), seconds of physics time.
 var run_time := 0.0
 ## Where the run is.
@@ -97,16 +110,22 @@ var best_run_warning := ""
 var ghost: UltraReplayGhost
 ## The run timer's time at each checkpoint of the run in progress (NAN: not passed yet).
 var splits := PackedFloat64Array()
+## Whether the second character ([member second_player_scene]) is the player now.
+var second_character_on := false
 
 # The run in progress, model-only (what becomes the best run), and the recorder it comes from.
 var _run: BestRun
 var _recorder: UltraReplayRecorder
 var _checkpoints: Array[Area3D] = []
+# The course's own player scene (what [method swap_character] swaps back to).
+var _first_player_scene: PackedScene
 
 
 func _ready() -> void:
 	UltraInputActions.ensure_registered()
-	UltraInputActions.ensure_key_actions({RESTART_RUN: KEY_R, TOGGLE_GHOST: KEY_G})
+	UltraInputActions.ensure_key_actions(
+		{RESTART_RUN: KEY_R, TOGGLE_GHOST: KEY_G, SWAP_CHARACTER: KEY_K}
+	)
 	if slide_section != null:
 		# A slide off the ice ramp is far too fast to stop on the flat: a kerb ends it (a ledge
 		# ends a slide in Crouching).
@@ -122,6 +141,8 @@ func _ready() -> void:
 	_set_up_checkpoints()
 	if player == null:
 		return
+	if not player.scene_file_path.is_empty():
+		_first_player_scene = load(player.scene_file_path) as PackedScene
 	_set_up_ghost()
 	if start_spawn == RUN_START:
 		place_on_run_start()
@@ -137,6 +158,8 @@ func _physics_process(delta: float) -> void:
 		return
 	if Input.is_action_just_pressed(TOGGLE_GHOST):
 		toggle_ghost()
+	if Input.is_action_just_pressed(SWAP_CHARACTER):
+		swap_character()
 	if Input.is_action_just_pressed(RESTART_RUN):
 		place_on_run_start()
 	elif run_phase == RunPhase.READY and player.movement.length() > 0.0:
@@ -161,6 +184,47 @@ func place_on_run_start() -> void:
 	if kill_plane != null:
 		kill_plane.set_checkpoint(run_start)
 	_ready_run()
+
+
+## Swaps the player for the second character's ([member second_player_scene]), or back to the
+## course's own player: the new one takes the old one's place, view, body turn and velocity, and
+## the old one is freed. False, and nothing changed, without a second player scene or when it is
+## not a [ParkourPlayer] (an error is reported).
+func swap_character() -> bool:
+	if player == null or second_player_scene == null:
+		return false
+	var scene := _first_player_scene if second_character_on else second_player_scene
+	var next := scene.instantiate() if scene != null else null
+	if not next is ParkourPlayer:
+		if next != null:
+			next.free()
+		StateMachine.report_error(
+			self, "course: %s is not a ParkourPlayer scene; no swap" % scene.resource_path
+		)
+		return false
+	var old := player
+	var swapped := next as ParkourPlayer
+	swapped.name = old.name
+	swapped.transform = old.transform
+	var index := old.get_index()
+	remove_child(old)
+	add_child(swapped)
+	move_child(swapped, index)
+	swapped.previous_position = swapped.global_position
+	swapped.velocity = old.velocity
+	swapped.look_angle = old.look_angle
+	swapped.body_y_rotation = old.body_y_rotation
+	old.queue_free()
+	player = swapped
+	second_character_on = not second_character_on
+	if run_phase == RunPhase.RUNNING:
+		# A run in progress is off: its recording is one character's.
+		run_phase = RunPhase.IDLE
+		_run = null
+		_show_time()
+	_hook_recorder()
+	_show_ghost()
+	return true
 
 
 ## Races without a best-run file from now on: forgets the best run (the next finish becomes it)
@@ -376,18 +440,29 @@ func _set_up_checkpoints() -> void:
 
 
 func _set_up_ghost() -> void:
-	for child in player.find_children("*", "UltraReplayRecorder", true, false):
-		var recorder := child as UltraReplayRecorder
-		if recorder.entity == player:
-			_recorder = recorder
-			recorder.frame_recorded.connect(_on_frame_recorded)
-			break
+	_hook_recorder()
 	if ghost_model != null:
 		ghost = UltraReplayGhost.new()
 		ghost.name = "BestRunGhost"
 		ghost.model_scene = ghost_model
 		add_child(ghost)
 	load_best_run()
+
+
+# The best run records the course's own player only (the ghost wears its model).
+func _hook_recorder() -> void:
+	if _recorder != null and is_instance_valid(_recorder):
+		if _recorder.frame_recorded.is_connected(_on_frame_recorded):
+			_recorder.frame_recorded.disconnect(_on_frame_recorded)
+	_recorder = null
+	if second_character_on:
+		return
+	for child in player.find_children("*", "UltraReplayRecorder", true, false):
+		var recorder := child as UltraReplayRecorder
+		if recorder.entity == player:
+			_recorder = recorder
+			recorder.frame_recorded.connect(_on_frame_recorded)
+			break
 
 
 func _ready_run() -> void:
@@ -416,7 +491,7 @@ func _show_ghost() -> void:
 	if ghost == null:
 		return
 	var racing := run_phase == RunPhase.READY or run_phase == RunPhase.RUNNING
-	ghost.visible = ghost_enabled and best_run != null and racing
+	ghost.visible = ghost_enabled and best_run != null and racing and not second_character_on
 	ghost.show_time(run_time)
 
 
