@@ -118,7 +118,8 @@ bench: setup
 # and save the pictures their steps name (SCENES=... to re-take only some). Only the frames of
 # the pictures are drawn; progress lines stream while a tour runs (the full log: out/shots.log).
 SCENES ?= $(TOUR_SCENES)
-TOUR_SCENES = $(shell ls tutorials/*/*.tscn 2>/dev/null | sort) scenes/levels/course.tscn
+TOUR_SCENES = $(shell ls tutorials/*/*.tscn 2>/dev/null | sort) scenes/levels/course.tscn \
+	scenes/second_character/side_by_side.tscn
 shots: setup
 	@mkdir -p out; : >out/shots.log; for scene in $(SCENES); do \
 		$(GODOT_SH) --gfx --fixed --path . --rendering-driver opengl3 --script res://tools/tour.gd \
