@@ -12,6 +12,11 @@ extends SceneTree
 ## only the pose (its debug data — state, casts, colliders, input — off).
 ## [br]- [code]player_frame_standing[/code]: the same crowd standing still (Default: the nine
 ## rays of the floor matrix every frame instead of Moving's three).
+## [br]- [code]player_frame_second_character[/code]: the same crowd of the second character's
+## players ([code]scenes/second_character/[/code]: Godot's humanoid profile, 56 bones in
+## centimetres under a node scaled 0.01, its skinned mesh removed like the mannequin's meshes);
+## [code]player_frame_second_character_vs_player_frame[/code] is its ratio to
+## [code]player_frame[/code].
 ## [br]- [code]reference_capsule_frame[/code]: a bare capsule [CharacterBody3D] whose GDScript
 ## calls [method CharacterBody3D.move_and_slide] every physics frame, measured the same way: what
 ## the engine's own character costs; [code]player_frame_vs_capsule[/code] is the ratio.
@@ -22,6 +27,7 @@ extends SceneTree
 ## Run: [code]make bench[/code].
 
 const PLAYER := preload("res://scenes/player/player.tscn")
+const SECOND_PLAYER := preload("res://scenes/second_character/second_character_player.tscn")
 const CROWD := 24
 const FRAMES := 120
 const WARMUP_FRAMES := 20
@@ -43,6 +49,7 @@ func _run() -> void:
 	var no_debug := INF
 	var capsule := INF
 	var standing := INF
+	var second := INF
 	for round in ROUNDS:
 		var empty := await _frame_usec(0, false)
 		best = minf(best, maxf(await _frame_usec(CROWD, false) - empty, 0.0) / CROWD)
@@ -52,40 +59,53 @@ func _run() -> void:
 		standing = minf(
 			standing, maxf(await _frame_usec(CROWD, false, true, false) - empty, 0.0) / CROWD
 		)
+		second = minf(
+			second,
+			maxf(await _frame_usec(CROWD, false, true, true, SECOND_PLAYER) - empty, 0.0) / CROWD
+		)
 	print("BENCH player_frame %.1f us" % best)
 	print("BENCH players_per_tick %d players" % floori(FRAME_BUDGET_USEC / maxf(best, 1.0)))
 	print("BENCH player_frame_with_meshes %.1f us" % visible)
 	print("BENCH player_frame_without_debug_data %.1f us" % no_debug)
 	print("BENCH player_frame_standing %.1f us" % standing)
+	print("BENCH player_frame_second_character %.1f us" % second)
+	print(
+		"BENCH player_frame_second_character_vs_player_frame %.2f x" % (second / maxf(best, 0.01))
+	)
 	print("BENCH reference_capsule_frame %.1f us" % capsule)
 	print("BENCH player_frame_vs_capsule %.1f x" % (best / maxf(capsule, 0.01)))
 	quit()
 
 
 ## Player [param index] of a crowd of [param count], side by side 3 m apart: the real player
-## scene without its HUD and camera (and without the mannequin's meshes unless [param meshes]).
-static func simulated_player(index: int, count: int, meshes: bool = false) -> ParkourPlayer:
-	var player := PLAYER.instantiate() as ParkourPlayer
+## scene ([param scene], the mannequin's unless given) without its HUD and camera (and without
+## the model's meshes unless [param meshes]).
+static func simulated_player(
+	index: int, count: int, meshes: bool = false, scene: PackedScene = PLAYER
+) -> ParkourPlayer:
+	var player := scene.instantiate() as ParkourPlayer
 	player.take_camera = false
 	player.position = Vector3((index - count * 0.5) * 3.0, 0.0, 150.0)
 	player.get_node("HUD").free()
 	player.hud_label = null
 	if not meshes:
 		for child in player.player_model.skeleton.get_children():
-			if child is BoneAttachment3D:
+			if child is BoneAttachment3D or child is MeshInstance3D:
 				child.free()
 	return player
 
 
 ## The mean frame time, microseconds, of a level with [param count] running players (with the
 ## mannequin's meshes when [param meshes], the replay's debug data when [param debug_data];
-## standing still unless [param running]).
-func _frame_usec(count: int, meshes: bool, debug_data: bool = true, running := true) -> float:
+## standing still unless [param running]; the mannequin's players unless [param scene]).
+func _frame_usec(
+	count: int, meshes: bool, debug_data: bool = true, running := true, scene: PackedScene = PLAYER
+) -> float:
 	var level := Node3D.new()
 	root.add_child(level)
 	CourseGeometry.flat_floor(level, Vector2(400.0, 400.0))
 	for i in count:
-		var player := simulated_player(i, count, meshes)
+		var player := simulated_player(i, count, meshes, scene)
 		(player.get_node("ReplayRecorder") as UltraReplayRecorder).record_debug = debug_data
 		level.add_child(player)
 	if running:
