@@ -8,6 +8,8 @@ extends ProjectTest
 
 const CHARACTER := "res://scenes/second_character/second_character.tscn"
 const PLAYER := "res://scenes/second_character/second_character_player.tscn"
+const TEMPLATE := "res://scenes/player/player.tscn"
+const REMADE := "user://test_second_character_player.tscn"
 
 var player: ParkourPlayer
 ## The final bone poses relative to the player, at the last skeleton update.
@@ -27,6 +29,8 @@ func before_each() -> void:
 
 func after_each() -> void:
 	player = null
+	if FileAccess.file_exists(REMADE):
+		DirAccess.remove_absolute(REMADE)
 	super()
 
 
@@ -94,6 +98,35 @@ func test_the_scene_is_a_rig_of_godots_humanoid_convention_in_centimetres() -> v
 	assert_lt(worst_sum, 1e-3, "every vertex's weights sum to 1")
 	assert_gt(blended, 100, "the joints' rings are blended over two bones")
 	assert_eq(bones.size(), weights.size())
+
+
+func test_the_committed_player_is_what_the_player_maker_makes_of_the_scene() -> void:
+	var made := UltraPlayerMaker.make(CHARACTER, TEMPLATE, REMADE)
+	assert_eq(made.error, "")
+	assert_eq(Array(made.guess.missing), [], "every bone guessed, optional ones too")
+	assert_eq(made.guess.convention, "Godot humanoid")
+	var remade := (load(REMADE) as PackedScene).instantiate() as ParkourPlayer
+	var committed := (load(PLAYER) as PackedScene).instantiate() as ParkourPlayer
+	var shapes: Array[String] = []
+	for scene: ParkourPlayer in [remade, committed]:
+		var nodes: Array[String] = []
+		for node in scene.find_children("*", "", true, true):
+			nodes.append("%s %s" % [scene.get_path_to(node), node.get_class()])
+		var model := scene.player_model
+		nodes.append("bone map: %s" % model.bone_map)
+		for animator in model.animators():
+			for property in animator.get_property_list():
+				var property_name := StringName(property["name"] as String)
+				if str(property_name).ends_with("_bone"):
+					nodes.append(
+						"%s.%s=%s" % [animator.name, property_name, animator.get(property_name)]
+					)
+		shapes.append("\n".join(nodes))
+	remade.free()
+	committed.free()
+	assert_gt(shapes[0].count("\n"), 100, "the players' nodes listed")
+	assert_eq(shapes[0], shapes[1], "the same nodes and bone names as the committed player")
+	assert_no_engine_errors()
 
 
 func test_its_player_walks_forward_with_its_camera_at_its_eyes() -> void:
