@@ -10,6 +10,7 @@ const CHARACTER := "res://scenes/second_character/second_character.tscn"
 const PLAYER := "res://scenes/second_character/second_character_player.tscn"
 const TEMPLATE := "res://scenes/player/player.tscn"
 const REMADE := "user://test_second_character_player.tscn"
+const AnyRig := preload("res://tests/player/test_any_rig.gd")
 
 var player: ParkourPlayer
 ## The final bone poses relative to the player, at the last skeleton update.
@@ -164,6 +165,17 @@ func test_its_player_walks_forward_with_its_camera_at_its_eyes() -> void:
 			* (((at.call("LeftEye") as Vector3) + (at.call("RightEye") as Vector3)) / 2.0)
 		)
 		keep_max("camera", player.first_person_camera.global_position.distance_to(eyes))
+		# The skin wrings where a bone rolls about its length against its parent-carried rest.
+		for bone_name: String in ["LeftUpperArm", "RightUpperArm", "LeftUpperLeg", "RightUpperLeg"]:
+			var bone := skeleton.find_bone(bone_name)
+			var rest_now := AnyRig.carried_rest(skeleton, poses, bone)
+			var roll := RigBuilder.roll_against_rest(
+				poses[bone].basis.get_rotation_quaternion(),
+				rest_now[0] as Quaternion,
+				rest_now[1] as Vector3,
+				AnyRig.along(skeleton, poses, bone)
+			)
+			keep_max("roll", roll)
 		frames[0] += 1
 	for frame in 120:
 		hold(UltraInputActions.MOVE_FORWARD)
@@ -179,6 +191,11 @@ func test_its_player_walks_forward_with_its_camera_at_its_eyes() -> void:
 	assert_gt(worst["knee forward"], 0.02, "the knees bend forward")
 	assert_lt(worst["toes"], -0.03, "the toes ahead of the ankles")
 	assert_lt(worst["camera"], 0.05, "the camera within 5 cm of the eyes: %.3f m" % worst["camera"])
+	assert_lt(
+		worst["roll"],
+		deg_to_rad(45.0),
+		"no upper arm or thigh wrung: %.1f°" % rad_to_deg(worst["roll"])
+	)
 	assert_eq(nan_bones, [] as Array[String], "no NaN in any bone")
 	assert_no_engine_errors()
 
