@@ -1,7 +1,9 @@
 extends ProjectTest
 ## The course's K key ([code]swap_character[/code]): the mannequin player is swapped for the
 ## second character's player at the same place, looking the same way, which then walks; K again
-## brings the mannequin back. The best run's ghost is the mannequin's and hides meanwhile.
+## brings the mannequin back. The best run's ghost is the mannequin's and hides meanwhile. Swapped
+## in on the parkour line's start, the second character runs the whole line by the course's
+## scripted input to the finish (its time is not kept as the best run).
 
 const COURSE := "res://scenes/levels/course.tscn"
 const SECOND := "res://scenes/second_character/second_character_player.tscn"
@@ -68,6 +70,57 @@ func test_the_swap_key_puts_the_second_character_in_the_players_place_and_back()
 	assert_false(is_instance_valid(second), "the second character's player is gone")
 	await hold_for(UltraInputActions.MOVE_FORWARD, 60)
 	assert_gt((back.global_position - there).dot(forward), 0.3, "the mannequin walks on")
+	assert_no_engine_errors()
+
+
+func test_the_second_character_runs_the_parkour_line_to_the_finish() -> void:
+	course = (load(COURSE) as PackedScene).instantiate() as Node3D
+	course.set(&"start_spawn", "RunStart")
+	course.set(&"best_run_path", "")
+	add_node(course)
+	await step_physics(3)
+	assert_true(course.call(&"swap_character") as bool)
+	course.call(&"place_on_run_start")
+	await step_physics(3)
+	var finished: Array[float] = []
+	course.connect(&"run_finished", func(seconds: float) -> void: finished.append(seconds))
+	var visited: Dictionary[String, bool] = {}
+	var nan_frames := [0]
+	for step: Dictionary in course.call(&"parkour_run_steps"):
+		var actions: Array = step.get("hold", [])
+		var frames: int = step.get("wait", step.get("frames", 1))
+		release_all()
+		for action: Variant in actions:
+			hold(StringName(str(action)))
+		for i in frames:
+			await step_physics(1)
+			var runner := _player()
+			var state := StateMachine.get_current_state(runner)
+			if state != null:
+				visited[str(state.name)] = true
+			var skeleton := runner.player_model.skeleton
+			for bone in skeleton.get_bone_count():
+				var pose := skeleton.get_bone_pose(bone)
+				if not (pose.origin.is_finite() and pose.basis.is_finite()):
+					nan_frames[0] += 1
+	release_all()
+	assert_eq(_player().scene_file_path, SECOND, "the second character ran it")
+	for state_name: String in [
+		"Rolling",
+		"Vaulting",
+		"Sliding",
+		"Crawling",
+		"CatchingLedge",
+		"Clinging",
+		"ClimbingUpTopOut",
+		"Hanging",
+		"ClimbingUpMuscleUp",
+		"WallJumping",
+	]:
+		assert_true(visited.has(state_name), "%s on the way" % state_name)
+	assert_eq(finished.size(), 1, "it reached the finish")
+	assert_null(course.get(&"best_run"), "its time is not kept as the mannequin's best run")
+	assert_eq(nan_frames[0], 0, "no NaN in its bones")
 	assert_no_engine_errors()
 
 
