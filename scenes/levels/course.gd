@@ -457,12 +457,9 @@ func _hook_recorder() -> void:
 	_recorder = null
 	if second_character_on:
 		return
-	for child in player.find_children("*", "UltraReplayRecorder", true, false):
-		var recorder := child as UltraReplayRecorder
-		if recorder.entity == player:
-			_recorder = recorder
-			recorder.frame_recorded.connect(_on_frame_recorded)
-			break
+	_recorder = UltraReplayRecorder.find_below(player, player)
+	if _recorder != null:
+		_recorder.frame_recorded.connect(_on_frame_recorded)
 
 
 func _ready_run() -> void:

@@ -178,12 +178,10 @@ func _get_configuration_warnings() -> PackedStringArray:
 	return warnings
 
 
-## The first node below this player that is an instance of [param script] (an ability), or null.
-func _find_ability(script: Script) -> Node:
-	for node in find_children("*", "", true, false):
-		if is_instance_of(node, script):
-			return node
-	return null
+## This player's ability of [param script] as the StateMachine knows it, or null.
+func _find_ability(script: Script) -> UltraAbility:
+	var server := get_node_or_null(^"/root/StateMachine") as UltraComponent.StateMachineScript
+	return null if server == null else server.get_ability(self, script)
 
 
 func _publish_slots() -> void:

@@ -74,10 +74,7 @@ func _record(frames: int) -> UltraReplay:
 	var course := (load(COURSE) as PackedScene).instantiate()
 	course.set(&"start_spawn", "RunStart")
 	var player := course.get(&"player") as Node
-	var recorder: UltraReplayRecorder = null
-	for node in course.find_children("*", "UltraReplayRecorder", true, false):
-		if (node as UltraReplayRecorder).entity == player:
-			recorder = node as UltraReplayRecorder
+	var recorder := UltraReplayRecorder.find_below(course, player)
 	recorder.rerun_changes = PackedStringArray([ON_THE_LINE])
 	root.add_child(course)
 	var played := 0

@@ -42,11 +42,7 @@ func _add_course() -> UltraReplayRecorder:
 
 
 static func _recorder_of(course: Node) -> UltraReplayRecorder:
-	var player := course.get(&"player") as Node
-	for node in course.find_children("*", "UltraReplayRecorder", true, false):
-		if (node as UltraReplayRecorder).entity == player:
-			return node as UltraReplayRecorder
-	return null
+	return UltraReplayRecorder.find_below(course, course.get(&"player") as Node)
 
 
 ## Plays the course's scripted parkour line (at most [param limit] frames, −1: all of it) with

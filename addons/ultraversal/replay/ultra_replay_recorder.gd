@@ -214,6 +214,16 @@ func add_event(text: String) -> void:
 		_events.append(text)
 
 
+## The first recorder below [param scene] (in or out of the tree) that records [param recorded],
+## or [code]null[/code].
+static func find_below(scene: Node, recorded: Node) -> UltraReplayRecorder:
+	for node in scene.find_children("*", "UltraReplayRecorder", true, false):
+		var recorder := node as UltraReplayRecorder
+		if recorder.entity == recorded:
+			return recorder
+	return null
+
+
 ## Adds the event [param text] to every recorder in the tree that records [param recorded];
 ## returns how many took it.
 static func add_event_for(recorded: Node, text: String) -> int:

@@ -395,10 +395,9 @@ static func _restore(restores: Array[_Restore]) -> void:
 
 ## The scene's recorder of [param entity], or a new one added to the scene.
 static func _recorder_for(scene: Node, entity: Node3D) -> UltraReplayRecorder:
-	for node in scene.find_children("*", "UltraReplayRecorder", true, false):
-		var own := node as UltraReplayRecorder
-		if own.entity == entity:
-			return own
+	var own := UltraReplayRecorder.find_below(scene, entity)
+	if own != null:
+		return own
 	var recorder := UltraReplayRecorder.new()
 	recorder.name = "RerunRecorder"
 	recorder.entity = entity
