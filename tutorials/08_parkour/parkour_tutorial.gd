@@ -1,4 +1,4 @@
-extends Node3D
+extends "res://tutorials/common/station_tutorial.gd"
 ## Tutorial 08 — parkour moves: one station per move (vault, roll, slide, crawl) and one for the
 ## jump's forgiveness (coyote time, input buffering), each with a sign saying what to press and
 ## which casts decide it, and the player's casts drawn live.
@@ -10,15 +10,13 @@ extends Node3D
 ## [constant DECISION_SECONDS], so you can look at why it happened. Keys 1–5 teleport to
 ## the stations; the panel shows the coyote window and a waiting jump press, frame by frame.
 ## The vault and roll stations are a small copy of [ParkourLine]; the slide bar and the vent
-## are the course section [code]parkour_slide_crawl.tscn[/code].
-
-const UltraFrameDrawer := preload("res://addons/ultraversal/debug_draw/ultra_frame_drawer.gd")
+## are the course section [code]parkour_slide_crawl.tscn[/code]. The signs, keys, panel and
+## cast drawing are the station tutorials' shared scaffolding
+## ([code]tutorials/common/station_tutorial.gd[/code]).
 
 ## The moves the stations show: a switch into or out of one of them keeps its casts drawn.
 const MOVES: Array[String] = ["Vaulting", "Rolling", "Sliding", "Crawling", "Jumping"]
-## Seconds the casts of a deciding frame stay drawn.
-const DECISION_SECONDS := 2.0
-## The teleport actions (registered by [method ensure_actions] when missing), keys 1–5.
+## The teleport actions (registered when missing), keys 1–5.
 const STATION_ACTIONS: Array[StringName] = [
 	&"parkour_station_1",
 	&"parkour_station_2",
@@ -116,72 +114,22 @@ const HELP := """[b]Tutorial 08 — parkour moves[/b]   1–5: go to a station  
 WASD move · Shift run · Space jump · C crouch · X slide · Q roll · mouse (click) look
 Rays: [color=#4dff66]green[/color] = did what was intended, [color=#ff4d4d]red[/color] = did not"""
 
-## The station the player was last sent to (an index into [constant STATIONS]).
-var station := 0
-## The casts of the frame that last started or ended a move (drawn for [constant DECISION_SECONDS]).
-var decision_casts: Array[UltraCastRecord] = []
-
-var _history: Array[String] = []
-
-@onready var _player: ParkourPlayer = %Player
 @onready var _section: Node3D = %SlideCrawlSection
-@onready var _status: RichTextLabel = %Status
 
 
-## Adds the tutorial's actions (and the player's) to the InputMap when the project lacks them.
-static func ensure_actions() -> void:
-	UltraInputActions.ensure_registered()
-	var keys: Dictionary[StringName, Key] = {}
-	for i in STATION_ACTIONS.size():
-		keys[STATION_ACTIONS[i]] = STATION_KEYS[i]
-	UltraInputActions.ensure_key_actions(keys)
-
-
-## Groups a cast id by what made it: [code]vault/left_hand/2,0[/code] →
-## [code]vault/left_hand[/code] (the index of a ray in its array is dropped).
-static func cast_group(id: String) -> String:
-	var last := id.get_file()
-	if id.contains("/") and not last.is_empty() and last[0] >= "0" and last[0] <= "9":
-		return id.get_base_dir()
-	return id
+func _init() -> void:
+	stations = STATIONS
+	station_actions = STATION_ACTIONS
+	station_keys = STATION_KEYS
+	help = HELP
+	moves = MOVES
+	look_pitch = LOOK_PITCH
+	horizontal_speed = true
 
 
 func _ready() -> void:
-	ensure_actions()
 	_build_vault_and_roll()
-	_add_signs()
-	_player.third_person = true
-	if _player.hud_label != null:
-		_player.hud_label.hide()  # The status below shows the state and the speed.
-	_player.frame_casts_finished.connect(_on_frame_casts_finished)
-	StateMachine.state_switched.connect(_on_state_switched)
-	teleport(0)
-
-
-func _physics_process(_delta: float) -> void:
-	for i in STATION_ACTIONS.size():
-		if Input.is_action_just_pressed(STATION_ACTIONS[i]):
-			teleport(i)
-
-
-func _process(_delta: float) -> void:
-	_status.text = describe()
-
-
-## Sends the player to station [param index]: standing at its spawn, looking down its lane.
-func teleport(index: int) -> void:
-	station = clampi(index, 0, STATIONS.size() - 1)
-	var at := spawn_point(station)
-	_player.velocity = Vector3.ZERO
-	_player.global_position = at
-	_player.previous_position = at
-	_player.previous_velocity = Vector3.ZERO
-	_player.look_angle = Vector2(0.0, LOOK_PITCH)
-	_player.body_y_rotation = 0.0
-	var current := StateMachine.get_current_state(_player)
-	if current != null and not current is ParkourDefault:
-		StateMachine.switch_state(_player, ParkourDefault, self)
-	decision_casts.clear()
+	super()
 
 
 ## Where station [param index] starts (feet, global).
@@ -199,29 +147,9 @@ func spawn_point(index: int) -> Vector3:
 			return Vector3(LEDGE_X, LEDGE_HEIGHT, 0.9)
 
 
-## The on-screen text: keys, the station's press and rule, the state, the last switches and
-## this frame's casts by group (how many succeeded).
-func describe() -> String:
-	var info: Dictionary = STATIONS[station]
-	var lines: Array[String] = [HELP, ""]
-	lines.append("[b]%d %s[/b] — %s" % [station + 1, info["name"], info["press"]])
-	lines.append("[i]%s[/i]" % info["rule"])
-	var state := StateMachine.get_current_state(_player)
-	lines.append(
-		(
-			"State: [color=#8eef97][b]%s[/b][/color]   %.1f m/s   last: %s"
-			% [
-				"-" if state == null else String(state.name),
-				_player.velocity_h.length(),
-				" → ".join(_history)
-			]
-		)
-	)
-	lines.append(forgiveness_text())
-	lines.append("Casts this frame: " + summarize(_player.get_last_frame_casts()))
-	if not decision_casts.is_empty():
-		lines.append("Deciding frame: " + summarize(decision_casts))
-	return "\n".join(lines)
+## The panel's own line: the jump's two windows ([method forgiveness_text]).
+func status_lines() -> Array[String]:
+	return [forgiveness_text()]
 
 
 ## The jump's two windows now: the coyote window (frames since the feet left the ground, of
@@ -244,71 +172,6 @@ func forgiveness_text() -> String:
 			% [buffer.age_frames(UltraInputActions.JUMP), int(buffer.window * ticks)]
 		)
 	return "Coyote: %s   Buffered: %s" % [coyote, waiting]
-
-
-## [param records] by group: [code]vault/left_hand 2/5[/code] (succeeded / made), coloured
-## green when all succeeded, red when none did.
-static func summarize(records: Array[UltraCastRecord]) -> String:
-	var made: Dictionary[String, int] = {}
-	var good: Dictionary[String, int] = {}
-	for record in records:
-		var group := cast_group(record.id)
-		made[group] = made.get(group, 0) + 1
-		good[group] = good.get(group, 0) + (1 if record.success else 0)
-	var parts: Array[String] = []
-	for group: String in made:
-		var colour := "#4dff66" if good[group] == made[group] else "#ffca5f"
-		if good[group] == 0:
-			colour = "#ff4d4d"
-		parts.append("[color=%s]%s %d/%d[/color]" % [colour, group, good[group], made[group]])
-	return "-" if parts.is_empty() else "  ".join(parts)
-
-
-## Draws [param records] with UltraFrameDrawer for [param duration] seconds (0: one frame).
-## [br]The frame drawer keeps a sweep (a motion cast) at least half a second, so its travelling
-## copy can be seen; drawn live, one a frame, they would pile up behind the body (the crawl's
-## stand-up sweep), so a live sweep is drawn for this frame only, start, end and path.
-static func draw_casts(records: Array[UltraCastRecord], duration: float = 0.0) -> void:
-	for record in records:
-		var cast := record.to_dictionary()
-		if duration > 0.0 or not cast.has("motion"):
-			UltraFrameDrawer.draw_cast(cast, duration)
-			continue
-		var shape := UltraFrameDrawer.shape_from(
-			cast.get("shape") as Dictionary if cast.get("shape") is Dictionary else {}
-		)
-		var colour := (
-			UltraFrameDrawer.SUCCESS_COLOR if record.success else UltraFrameDrawer.FAILURE_COLOR
-		)
-		UltraDebugDraw.motion(
-			UltraFrameDrawer.transform(cast.get("transform")),
-			shape,
-			UltraFrameDrawer.vector(cast.get("motion"), Vector3.ZERO),
-			colour,
-			0.0
-		)
-
-
-func _on_frame_casts_finished(records: Array[UltraCastRecord]) -> void:
-	draw_casts(records)
-
-
-func _on_state_switched(entity: Node, switch: UltraStateSwitch) -> void:
-	if entity != _player:
-		return
-	var to := String(switch.to_state.name)
-	var from := "" if switch.from_state == null else String(switch.from_state.name)
-	_history.append(to)
-	if _history.size() > 5:
-		_history.pop_front()
-	if MOVES.has(to) or MOVES.has(from):
-		# The switch is applied before the player closes the frame's cast list: these are the
-		# casts that decided it.
-		decision_casts = _player.get_frame_casts()
-		if decision_casts.is_empty():
-			# A state that casts nothing (LandingContact) decided on the frame before's casts.
-			decision_casts = _player.get_last_frame_casts()
-		draw_casts(decision_casts, DECISION_SECONDS)
 
 
 ## The vault lane (a waist-high deep box, then a thin wall) and the roll tower: a small copy of
@@ -346,23 +209,6 @@ func _build_vault_and_roll() -> void:
 		Color(0.5, 0.45, 0.55),
 		"ForgivenessLedge"
 	)
-
-
-func _add_signs() -> void:
-	for i in STATIONS.size():
-		var info: Dictionary = STATIONS[i]
-		var label := Label3D.new()
-		label.name = "%sSign" % info["name"]
-		label.text = "%d  %s\n%s\ncasts: %s" % [i + 1, info["name"], info["press"], info["casts"]]
-		label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
-		label.pixel_size = 0.004
-		label.font_size = 32
-		label.outline_size = 8
-		label.width = 600.0
-		label.autowrap_mode = TextServer.AUTOWRAP_WORD_SMART
-		# Beside the lane, a few metres ahead: readable from the start, out of the camera's way.
-		label.position = spawn_point(i) + Vector3(2.3, 1.6, -2.5)
-		add_child(label)
 
 
 ## The scripted input [code]make shots[/code] runs: each station in turn, a picture of each move
