@@ -32,12 +32,12 @@ const STATION_KEYS: Array[Key] = [KEY_1, KEY_2, KEY_3, KEY_4]
 const STATION_SPACING := 12.0
 ## The play lane: the near face of the waist-high box (z), the near face of the wall (z) and
 ## the wall's height, metres.
-const BOX_Z := -5.0
-const WALL_Z := -12.0
+const BOX_Z := -4.0
+const WALL_Z := -11.0
 const WALL_HEIGHT := 1.6
 ## How far ahead of a display station's spawn its figures stand (z) and how far apart (x),
 ## metres.
-const DISPLAY_Z := -3.2
+const DISPLAY_Z := -3.0
 const FIGURE_SPACING := 1.6
 ## How far apart the proportions station's figures stand (their T-pose arms span 1.8 m), metres.
 const MEASURED_SPACING := 2.3
@@ -61,11 +61,11 @@ const AXIS_BONES: Array[StringName] = [
 	&"RightLowerLeg",
 ]
 ## Length of a drawn bone axis, metres.
-const AXIS_LENGTH := 0.12
+const AXIS_LENGTH := 0.15
 ## Seconds of one cycle of the displays' motion (hands circling, feet stepping).
 const MOTION_PERIOD := 3.0
-## The look pitch after a teleport, radians (a little down, at the figures).
-const LOOK_PITCH := -0.12
+## The look pitch after a teleport, radians (down at the figures, from the eyes).
+const LOOK_PITCH := -0.22
 ## The stations, in key order: name, what to do, and the idea.
 const STATIONS: Array[Dictionary] = [
 	{
@@ -172,6 +172,14 @@ func _physics_process(delta: float) -> void:
 ## apart along X.
 func spawn_point(index: int) -> Vector3:
 	return Vector3(STATION_SPACING * clampi(index, 0, STATIONS.size() - 1), 0.0, 0.0)
+
+
+## Sends the player to station [param index] (see the scaffolding's [code]teleport()[/code]): the
+## play station in the third-person view, the display stations from the eyes, where the figures
+## fill the view (V switches).
+func teleport(index: int) -> void:
+	super(index)
+	_player.third_person = station == 0
 
 
 ## The panel's own lines: what was measured of the player's rig.
@@ -431,10 +439,10 @@ func _add_figure(figure_name: String, at: Vector3, change: Callable) -> void:
 	label.name = "Label"
 	label.text = _figure_caption(figure_name)
 	label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
-	label.pixel_size = 0.003
+	label.pixel_size = 0.004
 	label.font_size = 32
 	label.outline_size = 8
-	label.position = Vector3(0.0, 2.05, 0.0)
+	label.position = Vector3(0.0, 2.1, 0.0)
 	holder.add_child(label)
 
 
@@ -509,7 +517,11 @@ func _build_proportions_station() -> void:
 ## heights, polylines along the left leg and arm) and records them in [member measures].
 func _add_measures(figure_name: String, skeleton: Skeleton3D, rig: UltraRigProportions) -> void:
 	var ground := floor_height(skeleton)
-	var side := skeleton.global_position + Vector3(0.42, 0.0, 0.0)
+	var leg := joint_positions_at_rest(skeleton, [&"LeftUpperLeg", &"LeftLowerLeg", &"LeftFoot"])
+	var arm := joint_positions_at_rest(skeleton, [&"LeftUpperArm", &"LeftLowerArm", &"LeftHand"])
+	# The ticks stand on the side away from the measured (left) arm.
+	var away := -signf(arm[0].x - skeleton.global_position.x) if arm.size() == 3 else 1.0
+	var side := skeleton.global_position + Vector3(0.42 * away, 0.0, 0.0)
 	var marks: Dictionary[String, float] = {
 		"height": ground + rig.height,
 		"eyes": ground + rig.eye_height,
@@ -517,28 +529,25 @@ func _add_measures(figure_name: String, skeleton: Skeleton3D, rig: UltraRigPropo
 		"hip": ground + rig.hip_height,
 		"ankle": ground + rig.ankle_height,
 	}
-	var leg := joint_positions_at_rest(skeleton, [&"LeftUpperLeg", &"LeftLowerLeg", &"LeftFoot"])
-	var arm := joint_positions_at_rest(skeleton, [&"LeftUpperArm", &"LeftLowerArm", &"LeftHand"])
 	var lines := PackedVector3Array()
 	var holder := Node3D.new()
 	holder.name = "Measures_" + figure_name
 	add_child(holder)
 	for mark: String in marks:
 		var y: float = marks[mark]
-		lines.append_array([Vector3(side.x - 0.12, y, side.z), Vector3(side.x + 0.05, y, side.z)])
+		lines.append_array([Vector3(side.x - 0.1 * away, y, side.z), Vector3(side.x, y, side.z)])
 		var value: float = marks[mark] - ground
-		_measure_label(holder, mark, "%s %.2f m" % [mark, value], Vector3(side.x + 0.08, y, side.z))
+		var text := "%s %.2f m" % [mark, value]
+		_measure_label(holder, mark, text, Vector3(side.x + 0.03 * away, y, side.z), away)
 	for polyline: PackedVector3Array in [leg, arm]:
 		for i in polyline.size() - 1:
 			lines.append_array([polyline[i], polyline[i + 1]])
 	if leg.size() == 3:
-		_measure_label(
-			holder, "leg", "leg %.2f m" % rig.leg_length, leg[1] + Vector3(0.0, 0.0, 0.15)
-		)
+		var text := "leg %.2f m" % rig.leg_length
+		_measure_label(holder, "leg", text, leg[1] - Vector3(0.08 * away, 0.0, 0.0), -away)
 	if arm.size() == 3:
-		_measure_label(
-			holder, "arm", "arm %.2f m" % rig.arm_length, arm[1] + Vector3(0.0, 0.1, 0.1)
-		)
+		var text := "arm %.2f m" % rig.arm_length
+		_measure_label(holder, "arm", text, arm[1] + Vector3(0.0, 0.07, 0.0), 0.0)
 	_measure_label(
 		holder,
 		"name",
@@ -546,7 +555,8 @@ func _add_measures(figure_name: String, skeleton: Skeleton3D, rig: UltraRigPropo
 			"%s\n%.0f units/m · faces %s"
 			% [figure_name, rig.units_per_metre, "+Z" if rig.forward.z > 0.0 else "−Z"]
 		),
-		Vector3(skeleton.global_position.x, ground + rig.height + 0.25, side.z)
+		Vector3(skeleton.global_position.x, ground + rig.height + 0.2, side.z),
+		0.0
 	)
 	holder.add_child(_line_mesh(lines))
 	(
@@ -577,17 +587,25 @@ static func joint_positions_at_rest(
 	return at
 
 
-func _measure_label(holder: Node3D, label_name: String, text: String, at: Vector3) -> void:
+## A label of the measures named [param label_name] at [param at] (world), reading to the right
+## of it ([param towards] > 0), to the left (< 0) or centred on it (0).
+func _measure_label(
+	holder: Node3D, label_name: String, text: String, at: Vector3, towards: float
+) -> void:
 	var label := Label3D.new()
 	label.name = label_name.capitalize()
 	label.text = text
 	label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
 	label.no_depth_test = true
-	label.pixel_size = 0.0022
+	label.pixel_size = 0.0026
 	label.font_size = 28
 	label.outline_size = 8
 	label.modulate = MEASURE_COLOR
-	label.horizontal_alignment = HORIZONTAL_ALIGNMENT_LEFT
+	label.horizontal_alignment = HORIZONTAL_ALIGNMENT_CENTER
+	if towards != 0.0:
+		label.horizontal_alignment = (
+			HORIZONTAL_ALIGNMENT_LEFT if towards > 0.0 else HORIZONTAL_ALIGNMENT_RIGHT
+		)
 	label.position = at
 	holder.add_child(label)
 
@@ -613,7 +631,7 @@ func _line_mesh(lines: PackedVector3Array) -> MeshInstance3D:
 func tour_steps() -> Array[Dictionary]:
 	const IMAGES := "res://tutorials/11_your_own_character/images/"
 	var steps: Array[Dictionary] = [{"wait": 20}]
-	steps.append_array(play_steps(IMAGES + "play.jpg"))
+	steps.append_array(play_steps(true))
 	var displays: Array[Dictionary] = [
 		{"hold": ["character_station_2"], "frames": 1},
 		{"wait": 70},
@@ -630,14 +648,25 @@ func tour_steps() -> Array[Dictionary]:
 
 
 ## The play station's run from its spawn (steps): walk at the box and jump (a vault), on to the
-## wall and jump at it. With a [param picture] path, a shot of the vault is saved there.
-static func play_steps(picture: String = "") -> Array[Dictionary]:
+## wall, jump at it (a catch) and hold forward (the climb). With [param pictures], a shot of the
+## vault and one of the climb.
+static func play_steps(pictures: bool = false) -> Array[Dictionary]:
+	const IMAGES := "res://tutorials/11_your_own_character/images/"
 	var steps: Array[Dictionary] = [
 		{"hold": ["move_forward"], "frames": 97},
 		{"hold": ["move_forward", "jump"], "frames": 1},
 		{"hold": ["move_forward", "jump"], "frames": 14},
+		{"shot": "vault", "picture": IMAGES + "vault.jpg"},
+		{"hold": ["move_forward"], "frames": 190},
+		{"hold": ["move_forward", "jump"], "frames": 7},
+		{"hold": ["move_forward"], "frames": 30},
+		{"shot": "climb", "picture": IMAGES + "climb.jpg"},
+		{"hold": ["move_forward"], "frames": 40},
 	]
-	if not picture.is_empty():
-		steps.append({"shot": "play", "picture": picture})
-	steps.append({"hold": ["move_forward"], "frames": 40})
-	return steps
+	if pictures:
+		return steps
+	var moves: Array[Dictionary] = []
+	for step in steps:
+		if not step.has("shot"):
+			moves.append(step)
+	return moves
