@@ -64,8 +64,8 @@ const AXIS_BONES: Array[StringName] = [
 const AXIS_LENGTH := 0.15
 ## Seconds of one cycle of the displays' motion (hands circling, feet stepping).
 const MOTION_PERIOD := 3.0
-## The look pitch after a teleport, radians (down at the figures, from the eyes).
-const LOOK_PITCH := -0.22
+## The look pitch after a teleport, radians (level: from the eyes the figures fill the view).
+const LOOK_PITCH := 0.0
 ## The stations, in key order: name, what to do, and the idea.
 const STATIONS: Array[Dictionary] = [
 	{
@@ -123,6 +123,8 @@ const HELP := (
 ## The colours of the drawn axes (X, Y, Z) and of the measures.
 const AXIS_COLORS: Array[Color] = [Color(1, 0.35, 0.35), Color(0.35, 1, 0.43), Color(0.35, 0.55, 1)]
 const MEASURE_COLOR := Color(1.0, 0.85, 0.3)
+## The colour of the rests station's rest arms (where the frames are read).
+const REST_COLOR := Color(0.95, 0.95, 1.0, 0.8)
 
 ## The display figures by name: [code]plain[/code] and [code]rolled[/code] (frames station),
 ## [code]T[/code], [code]A[/code], [code]I[/code] (rests station): models with their animators,
@@ -150,7 +152,9 @@ func _init() -> void:
 	look_pitch = LOOK_PITCH
 	moves = ["Vaulting", "CatchingLedge"]
 	horizontal_speed = true
-	sign_offset = Vector3(-2.6, 2.4, -2.0)
+	# Left of the spawn, a little ahead: in view from behind (the play station's third-person
+	# view), out of the figures' way from the eyes (the panel repeats it).
+	sign_offset = Vector3(-3.0, 1.6, -1.0)
 
 
 func _ready() -> void:
@@ -390,7 +394,7 @@ func _build_frames_station() -> void:
 	)
 
 
-## Three figures of the second character: T, A and I rests.
+## Three figures of the second character: T, A and I rests, each with its rest arms drawn.
 func _build_rests_station() -> void:
 	var at := spawn_point(2) + Vector3(0.0, 0.0, DISPLAY_Z)
 	var index := -1
@@ -401,6 +405,18 @@ func _build_rests_station() -> void:
 			at + Vector3(FIGURE_SPACING * index, 0.0, 0.0),
 			func(skeleton: Skeleton3D) -> void: lower_arms(skeleton, degrees)
 		)
+		var skeleton := figures[rest].skeleton
+		var lines := PackedVector3Array()
+		for arm: Array[StringName] in [
+			[&"LeftUpperArm", &"LeftLowerArm", &"LeftHand"] as Array[StringName],
+			[&"RightUpperArm", &"RightLowerArm", &"RightHand"] as Array[StringName],
+		]:
+			var points := joint_positions_at_rest(skeleton, arm)
+			for i in points.size() - 1:
+				lines.append_array([points[i], points[i + 1]])
+		var drawn := _line_mesh(lines, REST_COLOR)
+		drawn.name = "RestArms_" + rest
+		add_child(drawn)
 		index += 1
 
 
@@ -451,9 +467,9 @@ func _figure_caption(figure_name: String) -> String:
 		"plain":
 			return "as made"
 		"rolled":
-			return "every rest rolled (seed %d)" % ROLL_SEED
+			return "every rest rolled\n(seed %d)" % ROLL_SEED
 	var degrees: float = REST_ARM_ANGLES.get(figure_name, 0.0)
-	return "%s rest (arms %d° down)" % [figure_name, roundi(degrees)]
+	return "%s rest\narms %d° down" % [figure_name, roundi(degrees)]
 
 
 func _move_targets(figure_name: String) -> void:
@@ -552,8 +568,8 @@ func _add_measures(figure_name: String, skeleton: Skeleton3D, rig: UltraRigPropo
 		holder,
 		"name",
 		(
-			"%s\n%.0f units/m · faces %s"
-			% [figure_name, rig.units_per_metre, "+Z" if rig.forward.z > 0.0 else "−Z"]
+			"%s\n%s · faces %s"
+			% [figure_name, units_text(rig.units_per_metre), "+Z" if rig.forward.z > 0.0 else "−Z"]
 		),
 		Vector3(skeleton.global_position.x, ground + rig.height + 0.2, side.z),
 		0.0
@@ -573,6 +589,16 @@ func _add_measures(figure_name: String, skeleton: Skeleton3D, rig: UltraRigPropo
 			}
 		)
 	)
+
+
+## How [param units_per_metre] reads: "bones in metres", "bones in centimetres" or
+## "120 units a metre".
+static func units_text(units_per_metre: float) -> String:
+	if is_equal_approx(units_per_metre, 1.0):
+		return "bones in metres"
+	if is_equal_approx(units_per_metre, 100.0):
+		return "bones in centimetres"
+	return "%.0f units a metre" % units_per_metre
 
 
 ## The global positions of [param bones] of [param skeleton] at rest.
@@ -597,7 +623,7 @@ func _measure_label(
 	label.text = text
 	label.billboard = BaseMaterial3D.BILLBOARD_ENABLED
 	label.no_depth_test = true
-	label.pixel_size = 0.0026
+	label.pixel_size = 0.003
 	label.font_size = 28
 	label.outline_size = 8
 	label.modulate = MEASURE_COLOR
@@ -610,11 +636,11 @@ func _measure_label(
 	holder.add_child(label)
 
 
-func _line_mesh(lines: PackedVector3Array) -> MeshInstance3D:
+func _line_mesh(lines: PackedVector3Array, color: Color = MEASURE_COLOR) -> MeshInstance3D:
 	var mesh := ImmediateMesh.new()
 	var material := StandardMaterial3D.new()
 	material.shading_mode = BaseMaterial3D.SHADING_MODE_UNSHADED
-	material.albedo_color = MEASURE_COLOR
+	material.albedo_color = color
 	material.no_depth_test = true
 	mesh.surface_begin(Mesh.PRIMITIVE_LINES, material)
 	for point in lines:
