@@ -8,6 +8,7 @@ const SCENES := [
 	"res://tutorials/08_parkour/parkour_tutorial.tscn",
 	"res://tutorials/09_replay_and_debugging/replay_tutorial.tscn",
 	"res://tutorials/10_ledges_and_walls/ledges_tutorial.tscn",
+	"res://tutorials/11_your_own_character/your_own_character_tutorial.tscn",
 ]
 ## Where a scene or its script names the ready player.
 const PLAYER_PATH := "res://scenes/player/player.tscn"
@@ -51,6 +52,10 @@ func test_the_menu_opens_in_tutorial_09() -> void:
 
 func test_the_menu_opens_in_tutorial_10() -> void:
 	await _check_menu_opens(SCENES[3])
+
+
+func test_the_menu_opens_in_tutorial_11() -> void:
+	await _check_menu_opens(SCENES[4])
 
 
 func _check_menu_opens(path: String) -> void:
