@@ -266,10 +266,4 @@ static func forgiveness_steps(pictures: bool = false) -> Array[Dictionary]:
 		{"hold": ["move_forward", "jump"], "frames": 28},
 		{"hold": ["move_forward"], "frames": 20},
 	]
-	if pictures:
-		return steps
-	var moves: Array[Dictionary] = []
-	for step in steps:
-		if not step.has("shot"):
-			moves.append(step)
-	return moves
+	return steps if pictures else without_shots(steps)

@@ -195,7 +195,7 @@ func status_lines() -> Array[String]:
 		(
 			(
 				"This rig: %.2f m tall, eyes %.2f m, leg %.2f m, arm %.2f m, ankle %.2f m,"
-				+ " %.0f units a metre, faces %s"
+				+ " %s, faces %s"
 			)
 			% [
 				rig.height,
@@ -203,7 +203,7 @@ func status_lines() -> Array[String]:
 				rig.leg_length,
 				rig.arm_length,
 				rig.ankle_height,
-				rig.units_per_metre,
+				units_text(rig.units_per_metre),
 				"+Z" if rig.forward.z > 0.0 else "−Z",
 			]
 		)
@@ -243,11 +243,11 @@ static func display_targets(rig: UltraRigProportions, time: float) -> Array[Vect
 
 
 ## Rolls every bone's rest of [param skeleton] about its own length by a random angle (±180°,
-## [param seed]) and rebinds [param skin] to the new rests, so the skinned mesh looks the same:
+## [param roll_seed]) and rebinds [param skin] to the new rests, so the skinned mesh looks the same:
 ## another rig of the same body, whose bone frames differ bone by bone.
-static func roll_rests(skeleton: Skeleton3D, skin: Skin, seed: int) -> void:
+static func roll_rests(skeleton: Skeleton3D, skin: Skin, roll_seed: int) -> void:
 	var random := RandomNumberGenerator.new()
-	random.seed = seed
+	random.seed = roll_seed
 	var old := global_rests(skeleton)
 	var rolled: Array[Transform3D] = old.duplicate()
 	for bone in skeleton.get_bone_count():
@@ -315,17 +315,6 @@ static func set_global_rests(skeleton: Skeleton3D, rests: Array[Transform3D]) ->
 		var local := rests[bone] if parent < 0 else rests[parent].affine_inverse() * rests[bone]
 		skeleton.set_bone_rest(bone, local)
 	skeleton.reset_bone_poses()
-
-
-## The global positions of [param bones] of [param skeleton] as posed now (read them in its
-## [signal Skeleton3D.skeleton_updated], after the animators).
-static func joint_positions(skeleton: Skeleton3D, bones: Array[StringName]) -> Array[Vector3]:
-	var at: Array[Vector3] = []
-	for bone_name in bones:
-		var bone := skeleton.find_bone(bone_name)
-		if bone >= 0:
-			at.append(skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin)
-	return at
 
 
 ## The height above the rig's floor [UltraRigProportions] measures from, in world units: the
@@ -689,10 +678,4 @@ static func play_steps(pictures: bool = false) -> Array[Dictionary]:
 		{"shot": "climb", "picture": IMAGES + "climb.jpg"},
 		{"hold": ["move_forward"], "frames": 40},
 	]
-	if pictures:
-		return steps
-	var moves: Array[Dictionary] = []
-	for step in steps:
-		if not step.has("shot"):
-			moves.append(step)
-	return moves
+	return steps if pictures else without_shots(steps)

@@ -115,6 +115,16 @@ static func draw_casts(records: Array[UltraCastRecord], duration: float = 0.0) -
 		)
 
 
+## [param steps] (of [code]tools/tour.gd[/code]) without their [code]shot[/code] steps: the same
+## input, for a test to play.
+static func without_shots(steps: Array[Dictionary]) -> Array[Dictionary]:
+	var moves: Array[Dictionary] = []
+	for step in steps:
+		if not step.has("shot"):
+			moves.append(step)
+	return moves
+
+
 func _ready() -> void:
 	ensure_station_actions(station_actions, station_keys)
 	add_signs()
