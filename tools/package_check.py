@@ -256,7 +256,8 @@ def check_project_install(zip_path: Path, project: Path) -> None:
         problems.append(f"pictures missing: {sorted(repo_pictures - pictures)[:5]}")
     if problems:
         raise CheckFailed("; ".join(problems))
-    print(f"    {len(written)} files, {len(tutorials)} tutorials, {len(pictures)} pictures")
+    numbered = [t for t in tutorials if t[:1].isdigit()]  # tutorials/common/ is their scaffolding
+    print(f"    {len(written)} files, {len(numbered)} tutorials, {len(pictures)} pictures")
 
 
 def _in_template(path: Path) -> bool:
