@@ -95,6 +95,12 @@ func test_the_scene_loads_at_the_play_station_with_its_signs() -> void:
 	assert_almost_eq(rig.units_per_metre, 100.0, 0.01, "the player is the centimetre rig")
 	assert_gt(rig.forward.z, 0.0, "which faces +Z at rest")
 	assert_string_contains(tutorial.describe(), "%.2f m tall" % rig.height, "the panel says so")
+	var guess := UltraBoneGuesser.guess(player.player_model.skeleton)
+	assert_true(guess.is_complete(), "every bone the animators need is guessed")
+	assert_string_contains(tutorial.describe(), Tutorial.guess_text(guess), "the panel shows it")
+	assert_string_contains(Tutorial.guess_text(guess), "required missing: nothing")
+	await tap(Tutorial.STATION_ACTIONS[3])
+	assert_false(tutorial.describe().contains("Its bones guessed"), "at the play station only")
 	for figure_name: String in ["plain", "rolled", "T", "A", "I"]:
 		assert_true(tutorial.figures.has(figure_name), "figure %s" % figure_name)
 	assert_eq(tutorial.measures.size(), 3, "three figures measured")

@@ -142,6 +142,7 @@ var motion_time := 0.0
 var _targets: Dictionary[String, Array] = {}
 var _rigs: Dictionary[String, UltraRigProportions] = {}
 var _player_rig: UltraRigProportions
+var _player_guess: UltraBoneGuesser.Result
 
 
 func _init() -> void:
@@ -186,12 +187,14 @@ func teleport(index: int) -> void:
 	_player.third_person = station == 0
 
 
-## The panel's own lines: what was measured of the player's rig.
+## The panel's own lines: what was measured of the player's rig, and (at the play station) what
+## the make-player step guesses of its bones.
 func status_lines() -> Array[String]:
 	if _player_rig == null:
 		_player_rig = UltraRigProportions.of_model(_player.player_model)
+		_player_guess = UltraBoneGuesser.guess(_player.player_model.skeleton)
 	var rig := _player_rig
-	return [
+	var lines: Array[String] = [
 		(
 			(
 				"This rig: %.2f m tall, eyes %.2f m, leg %.2f m, arm %.2f m, ankle %.2f m,"
@@ -208,6 +211,19 @@ func status_lines() -> Array[String]:
 			]
 		)
 	]
+	if station == 0:
+		lines.append(guess_text(_player_guess))
+	return lines
+
+
+## One line of what [UltraBoneGuesser] made of a skeleton: its convention, how many bones it
+## mapped and what it could not.
+static func guess_text(guess: UltraBoneGuesser.Result) -> String:
+	var missing := "nothing" if guess.missing.is_empty() else ", ".join(guess.missing)
+	return (
+		"Its bones guessed: %s names, %d mapped, required missing: %s"
+		% [guess.convention, guess.bones.size(), missing]
+	)
 
 
 ## The targets the display figures' hands and feet follow at [param time] seconds, in the
