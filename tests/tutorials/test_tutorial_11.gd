@@ -9,16 +9,7 @@ const SCENE := "res://tutorials/11_your_own_character/your_own_character_tutoria
 const Tutorial := preload("res://tutorials/11_your_own_character/your_own_character_tutorial.gd")
 
 ## The joints compared between figures: elbows, wrists, knees, ankles.
-const JOINTS: Array[StringName] = [
-	&"LeftLowerArm",
-	&"LeftHand",
-	&"RightLowerArm",
-	&"RightHand",
-	&"LeftLowerLeg",
-	&"LeftFoot",
-	&"RightLowerLeg",
-	&"RightFoot",
-]
+const JOINTS := Tutorial.GAP_JOINTS
 ## The bones whose turn from their rest is compared between the plain and the rolled rig.
 const TURNED: Array[StringName] = [
 	&"LeftUpperArm",
@@ -216,6 +207,9 @@ func test_the_rolled_rig_moves_like_the_plain_one() -> void:
 			moved = maxf(moved, hand.distance_to(hand_first))
 	assert_gt(moved, 0.1, "the hands do move (the same motion is a motion)")
 	assert_lt(worst_gap, 0.001, "every joint within 1 mm of the plain rig's")
+	assert_almost_eq(tutorial.joint_gap("plain", "rolled"), _joint_gap("plain", "rolled"), 1e-6)
+	await tap(Tutorial.STATION_ACTIONS[1])
+	assert_string_contains(tutorial.describe(), "rolled vs as made: 0.", "the panel: under 1 mm")
 	assert_lt(rad_to_deg(worst_turn), 1.0, "each bone turned from its rest alike, within 1°")
 	assert_no_engine_errors()
 

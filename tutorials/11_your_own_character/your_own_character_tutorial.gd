@@ -60,6 +60,17 @@ const AXIS_BONES: Array[StringName] = [
 	&"RightUpperLeg",
 	&"RightLowerLeg",
 ]
+## The joints the panel compares between figures: elbows, wrists, knees, ankles.
+const GAP_JOINTS: Array[StringName] = [
+	&"LeftLowerArm",
+	&"LeftHand",
+	&"RightLowerArm",
+	&"RightHand",
+	&"LeftLowerLeg",
+	&"LeftFoot",
+	&"RightLowerLeg",
+	&"RightFoot",
+]
 ## Length of a drawn bone axis, metres.
 const AXIS_LENGTH := 0.15
 ## Seconds of one cycle of the displays' motion (hands circling, feet stepping).
@@ -143,6 +154,7 @@ var _targets: Dictionary[String, Array] = {}
 var _rigs: Dictionary[String, UltraRigProportions] = {}
 var _player_rig: UltraRigProportions
 var _player_guess: UltraBoneGuesser.Result
+var _posed: Dictionary[String, PackedVector3Array] = {}
 
 
 func _init() -> void:
@@ -211,8 +223,19 @@ func status_lines() -> Array[String]:
 			]
 		)
 	]
-	if station == 0:
-		lines.append(guess_text(_player_guess))
+	match station:
+		0:
+			lines.append(guess_text(_player_guess))
+		1:
+			lines.append(
+				(
+					"Largest joint gap, rolled vs as made: %.2f mm"
+					% (joint_gap("plain", "rolled") * 1000.0)
+				)
+			)
+		2:
+			var gap := maxf(joint_gap("T", "A"), joint_gap("T", "I"))
+			lines.append("Largest joint gap, A and I vs T: %.2f mm" % (gap * 1000.0))
 	return lines
 
 
@@ -455,7 +478,7 @@ func _add_figure(figure_name: String, at: Vector3, change: Callable) -> void:
 	_rigs[figure_name] = UltraRigProportions.of_model(model)
 	_targets[figure_name] = targets
 	_move_targets(figure_name)
-	model.skeleton.skeleton_updated.connect(_draw_axes.bind(model.skeleton))
+	model.skeleton.skeleton_updated.connect(_on_figure_posed.bind(figure_name, model.skeleton))
 	var label := Label3D.new()
 	label.name = "Label"
 	label.text = _figure_caption(figure_name)
@@ -484,7 +507,29 @@ func _move_targets(figure_name: String) -> void:
 		(targets[i] as Node3D).position = points[i]
 
 
-func _draw_axes(skeleton: Skeleton3D) -> void:
+## The largest distance between the same joint (elbows, wrists, knees, ankles) of figures
+## [param a] and [param b] at their last pose, each in its own figure's space, metres (NAN before
+## both were posed).
+func joint_gap(a: String, b: String) -> float:
+	if not (_posed.has(a) and _posed.has(b)):
+		return NAN
+	var gap := 0.0
+	for i in mini(_posed[a].size(), _posed[b].size()):
+		gap = maxf(gap, _posed[a][i].distance_to(_posed[b][i]))
+	return gap
+
+
+# After the animators: the figure's joints (for the panel) and its limb bones' axes.
+func _on_figure_posed(figure_name: String, skeleton: Skeleton3D) -> void:
+	var to_figure := figures[figure_name].get_parent_node_3d().global_transform.affine_inverse()
+	var joints := PackedVector3Array()
+	for bone_name in GAP_JOINTS:
+		var bone := skeleton.find_bone(bone_name)
+		if bone >= 0:
+			joints.append(
+				to_figure * skeleton.global_transform * skeleton.get_bone_global_pose(bone).origin
+			)
+	_posed[figure_name] = joints
 	for bone_name in AXIS_BONES:
 		var bone := skeleton.find_bone(bone_name)
 		if bone < 0:
