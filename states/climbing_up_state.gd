@@ -27,6 +27,14 @@ var end_position := Vector3.ZERO
 var rise_height := 0.0
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"climb_forward": UltraBodyFit.Rule.HEIGHT,
+		&"clearance": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 func _enter() -> void:
 	var body := player
 	body.velocity = Vector3.ZERO

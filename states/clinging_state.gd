@@ -16,6 +16,13 @@ extends ParkourLedgeState
 @export_range(0.0, 0.2, 0.005, "suffix:m") var foot_clearance := 0.02
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"foot_clearance": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 func _enter() -> void:
 	player.velocity = Vector3.ZERO
 	place_on_ledge()

@@ -110,6 +110,19 @@ var detected_floor := Plane(Vector3.UP, 0.0)
 var touch_downs := 0
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"core_y_offset": UltraBodyFit.Rule.HIP,
+		&"extremity_displacement_threshold": UltraBodyFit.Rule.HEIGHT,
+		&"step_lead": UltraBodyFit.Rule.HEIGHT,
+		&"ankle_height": UltraBodyFit.Rule.ANKLE,
+		&"wrist_height": UltraBodyFit.Rule.HEIGHT,
+		&"ray_up": UltraBodyFit.Rule.HEIGHT,
+		&"ray_down": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 ## Stands up when the Crouching helper finds room (crouch released) → Moving.
 func uncrouch() -> void:
 	queue_state_switch(ParkourMoving)

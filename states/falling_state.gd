@@ -31,6 +31,14 @@ var landing_velocity := Vector3.ZERO
 var landing_floor: UltraFloorMatrix
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"floor_ray_cast_start_y_offset": UltraBodyFit.Rule.LEG,
+		&"stance_width": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 ## Whether anything solid is within the floor rays' reach from [param from_y] to [param to_y]
 ## (relative to the body): one recorded box cast around them. Either answer is the box doing
 ## its job, so the record is never marked failed (the rays it lets through tell the landing).

@@ -40,6 +40,13 @@ var right_foot_leads := true
 var looking_back := false
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"ankle_height": UltraBodyFit.Rule.ANKLE,
+	}
+
+
 func _enter() -> void:
 	var body := player
 	move_direction = (

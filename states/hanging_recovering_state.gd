@@ -26,6 +26,13 @@ extends ParkourLedgeState
 var amplitude := 0.0
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"max_offset": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 func _enter() -> void:
 	player.velocity = Vector3.ZERO
 	var speed := 0.0 if ledge_data == null else ledge_data.catch_velocity.length()

@@ -22,6 +22,13 @@ extends ParkourLedgeState
 var hang_time := 0.0
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"sway_amplitude": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 func _enter() -> void:
 	player.velocity = Vector3.ZERO
 	hang_time = 0.0

@@ -20,6 +20,13 @@ var initial_position := Vector3.ZERO
 var direction := Vector3.FORWARD
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"floor_search": UltraBodyFit.Rule.LEG,
+	}
+
+
 func _enter() -> void:
 	var body := player
 	initial_position = body.global_position

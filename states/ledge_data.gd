@@ -89,6 +89,17 @@ var released_collider_id := 0
 var released_frame := -1000000
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"hang_depth": UltraBodyFit.Rule.REACH,
+		&"wall_distance": UltraBodyFit.Rule.HEIGHT,
+		&"hand_half_spacing": UltraBodyFit.Rule.HEIGHT,
+		&"grip_inset": UltraBodyFit.Rule.HEIGHT,
+		&"shimmy_stride": UltraBodyFit.Rule.ARM,
+	}
+
+
 ## Fills the edge from the two hands' grips [param left] and [param right] on the top (global,
 ## the real points the rays found) and the wall's [param normal] (made horizontal); the top's
 ## height is the higher grip's.

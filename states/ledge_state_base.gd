@@ -28,6 +28,16 @@ extends ParkourState
 var brace_points: Array[Vector3] = [Vector3.INF, Vector3.INF]
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"brace_height": UltraBodyFit.Rule.LEG,
+		&"brace_reach": UltraBodyFit.Rule.LEG,
+		&"brace_half_spacing": UltraBodyFit.Rule.HEIGHT,
+		&"ledge_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## Puts the body at the hang position, facing the wall.
 func place_on_ledge() -> void:
 	if ledge_data == null:

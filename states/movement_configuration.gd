@@ -73,6 +73,13 @@ var turn_around_enter_speed_threshold := 2.5:
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"step_length_range": UltraBodyFit.Rule.LEG,
+	}
+
+
 ## The top speed on a slope of [param slope] radians (positive uphill).
 func top_speed_on_slope(slope: float) -> float:
 	if speed_over_slope_angle == null:

@@ -79,6 +79,16 @@ var _gait: UltraGaitHelper
 var _uses_gait: UltraUsesGaitStateHelper
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"floor_ray_up": UltraBodyFit.Rule.LEG,
+		&"snap_down": UltraBodyFit.Rule.LEG,
+		&"walk_configuration": UltraBodyFit.Rule.OWN,
+		&"run_configuration": UltraBodyFit.Rule.OWN,
+	}
+
+
 func _component_ready() -> void:
 	super()
 	_gait = UltraGaitHelper.find_on(self)

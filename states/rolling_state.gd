@@ -38,6 +38,13 @@ var initial_look_y_angle := 0.0
 var direction := Vector3.FORWARD
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"floor_search": UltraBodyFit.Rule.LEG,
+	}
+
+
 func _enter() -> void:
 	var body := player
 	initial_look_y_angle = body.look_angle.y if is_finite(body.look_angle.y) else 0.0

@@ -72,6 +72,16 @@ var direction := Vector2(0.0, -1.0)
 var _rays := UltraRayArrayConfig.new()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"ray_spacing": UltraBodyFit.Rule.HEIGHT,
+		&"ray_up": UltraBodyFit.Rule.HEIGHT,
+		&"ray_down": UltraBodyFit.Rule.HEIGHT,
+		&"ledge_tolerance": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 func _enter() -> void:
 	var body := player
 	slope_angle = 0.0

@@ -35,10 +35,28 @@ var floor: UltraFloorMatrix
 var is_balancing := false
 
 var _balancing_layer: UltraToggleableDriverLayer
+# The animator's layer the balancing layer was found in (the body fit sets a copy after ready).
+var _balancing_source: UltraDriverLayerBase
+
+
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"stance_width": UltraBodyFit.Rule.HEIGHT,
+		&"floor_ray_from_y": UltraBodyFit.Rule.LEG,
+		&"floor_ray_depth": UltraBodyFit.Rule.LEG,
+		&"ankle_height": UltraBodyFit.Rule.ANKLE,
+	}
 
 
 func _component_ready() -> void:
 	super()
+	_find_balancing_layer()
+
+
+func _find_balancing_layer() -> void:
+	_balancing_layer = null
+	_balancing_source = null if animator == null else animator.driver_layer
 	if animator != null:
 		var layers := animator.get_drivers_of_type(UltraToggleableDriverLayer)
 		if not layers.is_empty():
@@ -79,6 +97,8 @@ func get_debug_text() -> Array[String]:
 
 
 func _balancing_layer_set(enabled: bool) -> void:
+	if animator != null and animator.driver_layer != _balancing_source:
+		_find_balancing_layer()
 	if animator != null and _balancing_layer != null:
 		animator.set_layer_enabled(_balancing_layer, enabled)
 

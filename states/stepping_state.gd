@@ -49,6 +49,15 @@ var _gait: UltraGaitHelper
 var _planted := Vector3.ZERO
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"walk_configuration": UltraBodyFit.Rule.OWN,
+		&"run_configuration": UltraBodyFit.Rule.OWN,
+		&"stepping_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 func _component_ready() -> void:
 	super()
 	_gait = UltraGaitHelper.find_on(self)

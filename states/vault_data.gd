@@ -28,6 +28,14 @@ var right_hand_position := Vector3.ZERO
 var direction := Vector3.FORWARD
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"vault_distance": UltraBodyFit.Rule.HEIGHT,
+		&"clearance": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 ## The point between the two hands (global).
 func hands_center() -> Vector3:
 	return (left_hand_position + right_hand_position) * 0.5

@@ -50,6 +50,18 @@ var rise_end := 1.0
 var rise_height := 0.0
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"body_reach": UltraBodyFit.Rule.HEIGHT,
+		&"hands_clearance": UltraBodyFit.Rule.HEIGHT,
+		&"landing_check_height": UltraBodyFit.Rule.LEG,
+		&"landing_check_depth": UltraBodyFit.Rule.LEG,
+		&"landing_check_shape": UltraBodyFit.Rule.HEIGHT,
+		&"vault_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 func _enter() -> void:
 	var body := player
 	start_position = body.global_position

@@ -81,6 +81,14 @@ var _hud_wait := 0.0
 var _body_slots := {}
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"orbit_height": UltraBodyFit.Rule.HEIGHT,
+		&"orbit_distance": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 func _ready() -> void:
 	super()
 	if Engine.is_editor_hint():

@@ -73,6 +73,23 @@ const AbilityWarnings := preload("ability_warnings.gd")
 var ground_y := 0.0
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"wall_ray_bottom": UltraBodyFit.Rule.HEIGHT,
+		&"wall_ray_top": UltraBodyFit.Rule.HEIGHT,
+		&"wall_ray_length": UltraBodyFit.Rule.HEIGHT,
+		&"min_reach": UltraBodyFit.Rule.HEIGHT,
+		&"min_above_feet": UltraBodyFit.Rule.LEG,
+		&"max_reach": UltraBodyFit.Rule.REACH,
+		&"top_probe_margin": UltraBodyFit.Rule.HEIGHT,
+		&"max_top_difference": UltraBodyFit.Rule.HEIGHT,
+		&"hands_room_height": UltraBodyFit.Rule.HEIGHT,
+		&"hands_room_shape": UltraBodyFit.Rule.HEIGHT,
+		&"ledge_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## Acts in the air: jumping, falling, wall-jumping.
 func _acts_in(state: UltraState) -> bool:
 	return state is ParkourJumping or state is ParkourFalling or state is ParkourWallJumping

@@ -49,6 +49,17 @@ var held_time := 0.0
 var _refused := false
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"climb_forward": UltraBodyFit.Rule.HEIGHT,
+		&"lift": UltraBodyFit.Rule.HEIGHT,
+		&"standing_shape": UltraBodyFit.Rule.HEIGHT,
+		&"crouched_shape": UltraBodyFit.Rule.HEIGHT,
+		&"ledge_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## Acts in the hang: hanging and clinging.
 func _acts_in(state: UltraState) -> bool:
 	return state is ParkourHanging or state is ParkourClinging

@@ -36,6 +36,17 @@ const AbilityWarnings := preload("ability_warnings.gd")
 		update_configuration_warnings()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"min_step_height": UltraBodyFit.Rule.LEG,
+		&"max_step_height": UltraBodyFit.Rule.LEG,
+		&"reach": UltraBodyFit.Rule.LEG,
+		&"room_check_shape": UltraBodyFit.Rule.HEIGHT,
+		&"stepping_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## Acts while moving.
 func _acts_in(state: UltraState) -> bool:
 	return state is ParkourMoving

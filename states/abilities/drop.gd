@@ -22,6 +22,13 @@ const AbilityWarnings := preload("ability_warnings.gd")
 @export_range(0.0, 5.0, 0.05, "suffix:m/s") var push_speed := 1.5
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"ledge_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## Acts in the hang: hanging, clinging and settling after a hard catch.
 func _acts_in(state: UltraState) -> bool:
 	return state is ParkourHanging or state is ParkourClinging or state is ParkourHangingRecovering

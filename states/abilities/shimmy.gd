@@ -37,6 +37,17 @@ const AbilityWarnings := preload("ability_warnings.gd")
 @export_range(0.0, 1.0, 0.01, "suffix:m") var body_ray_length := 0.4
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"look_ahead": UltraBodyFit.Rule.HEIGHT,
+		&"max_height_change": UltraBodyFit.Rule.HEIGHT,
+		&"body_ray_height": UltraBodyFit.Rule.HEIGHT,
+		&"body_ray_length": UltraBodyFit.Rule.HEIGHT,
+		&"ledge_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## Acts in the hang: hanging and clinging.
 func _acts_in(state: UltraState) -> bool:
 	return state is ParkourHanging or state is ParkourClinging

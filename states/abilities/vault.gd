@@ -51,6 +51,17 @@ const RISE_PIECES := 3
 @export_range(0.0, 2.0, 0.01, "suffix:m") var check_height := 1.3
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"check_height": UltraBodyFit.Rule.HEIGHT,
+		&"left_hand_rays": UltraBodyFit.Rule.HEIGHT,
+		&"right_hand_rays": UltraBodyFit.Rule.HEIGHT,
+		&"check_shape": UltraBodyFit.Rule.HEIGHT,
+		&"vault_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## Acts in a jump, and in a fall (on a buffered jump press).
 func _acts_in(state: UltraState) -> bool:
 	return state is ParkourJumping or state is ParkourFalling

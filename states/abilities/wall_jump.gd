@@ -38,6 +38,15 @@ const AbilityWarnings := preload("ability_warnings.gd")
 @export_range(0.0, 1.0, 0.01) var min_back_input := 0.5
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"wall_ray_height": UltraBodyFit.Rule.HEIGHT,
+		&"wall_ray_length": UltraBodyFit.Rule.HEIGHT,
+		&"ledge_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## Acts on the wall (clinging) and in the air (jumping, falling).
 func _acts_in(state: UltraState) -> bool:
 	return state is ParkourClinging or state is ParkourJumping or state is ParkourFalling

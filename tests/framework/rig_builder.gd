@@ -54,6 +54,9 @@ const JOINTS := [
 	[&"RightFoot", &"RightLowerLeg", Vector3(-0.1, 0.08, 0.0)],
 	[&"RightToes", &"RightFoot", Vector3(-0.1, 0.02, 0.13)],
 ]
+## The height of the humanoid of [constant JOINTS] (the eyes at 1.72 m, as much again above
+## them as they are above the head bone), metres: the mannequin's.
+const HEIGHT := 1.82
 ## The bone a joint's bone points to (its length), where it has several children.
 const MAIN_CHILD := {&"Root": &"Hips", &"Hips": &"Spine", &"UpperChest": &"Neck"}
 ## The animators' bone names for a rig of [SkeletonProfileHumanoid] names: export → bone.
@@ -65,6 +68,11 @@ const PROFILE_NAMES := {
 	"left_leg": [&"LeftUpperLeg", &"LeftLowerLeg", &"LeftFoot"],
 	"right_leg": [&"RightUpperLeg", &"RightLowerLeg", &"RightFoot"],
 }
+
+
+## The [param size] of [method humanoid_skeleton] that makes a rig [param height] metres tall.
+static func size_for(height: float) -> float:
+	return height / HEIGHT
 
 
 ## A skeleton of every [SkeletonProfileHumanoid] bone at its reference pose
@@ -88,8 +96,10 @@ static func profile_skeleton() -> Skeleton3D:
 ## facing +Z ([param positive_z]) or turned to face −Z, its lengths multiplied by [param units]
 ## (100: centimetres). Each bone's [code]+Y[/code] runs along it; its roll is the rig's own
 ## (its [code]−Z[/code] toward the rig's back, or down where the bone runs front to back).
+## [param size] scales the whole body ([constant HEIGHT] tall at 1: [method size_for] gives the
+## size of a rig of a given height).
 static func humanoid_skeleton(
-	rest: Rest = Rest.T, positive_z: bool = true, units: float = 1.0
+	rest: Rest = Rest.T, positive_z: bool = true, units: float = 1.0, size: float = 1.0
 ) -> Skeleton3D:
 	var points := {}
 	var parents := {}
@@ -110,7 +120,7 @@ static func humanoid_skeleton(
 	for joint: Array in JOINTS:
 		var bone_name: StringName = joint[0]
 		skeleton.add_bone(bone_name)
-		var origin := facing * (points[bone_name] as Vector3) * units
+		var origin := facing * (points[bone_name] as Vector3) * size * units
 		var along := _bone_direction(bone_name, points, parents)
 		along = facing * along
 		var back := forward if absf(along.dot(forward)) < 0.9 else Vector3.DOWN

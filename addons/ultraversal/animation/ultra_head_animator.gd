@@ -81,6 +81,13 @@ var _neck_right := Vector3.RIGHT
 var _head_right := Vector3.RIGHT
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"eye_offset": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 ## The thesis' neck curve: 100 % of the pitch at 0°, 50 % looking straight up (90°).
 static func default_neck_curve() -> Curve:
 	var curve := Curve.new()

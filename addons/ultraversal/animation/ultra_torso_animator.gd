@@ -110,6 +110,13 @@ var _core_back := Vector3.BACK
 var _core_rest_in_parent := Quaternion.IDENTITY
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"default_core_y_offset": UltraBodyFit.Rule.HIP,
+	}
+
+
 ## The core's rotation for [param yaw], [param tilt] and [param lean]:
 ## [code]y_rot * (tilt_quat * lean_quat)[/code].
 static func core_rotation(yaw: float, tilt: float, lean: float) -> Quaternion:

@@ -33,6 +33,13 @@ enum Offset {
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"spacing": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## An axis of [param ray_count] rays [param ray_spacing] apart, placed by [param behaviour].
 static func create(
 	ray_count: int, ray_spacing: float, behaviour: Offset = Offset.CENTERED

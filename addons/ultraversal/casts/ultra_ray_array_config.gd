@@ -71,6 +71,16 @@ class LocalRay:
 	var to := Vector3.ZERO
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"position": UltraBodyFit.Rule.INHERIT,
+		&"length": UltraBodyFit.Rule.INHERIT,
+		&"x_axis": UltraBodyFit.Rule.INHERIT,
+		&"z_axis": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## Every ray of the grid in the body's space, X index fastest:
 ## (0,0), (1,0), …, (count_x − 1, 0), (0,1), …
 func local_rays() -> Array[LocalRay]:

@@ -75,6 +75,14 @@ const UltraColliderRegistration := preload(
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"shape": UltraBodyFit.Rule.INHERIT,
+		&"offset": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## A collider of [param collider_shape] on [param collider_slot], at [param at].
 static func create(
 	collider_shape: Shape3D, collider_slot: Slot = Slot.NONE, at: Vector3 = Vector3.ZERO

@@ -19,6 +19,13 @@ const UltraColliderRegistration := preload(
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"colliders": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## A set of [param items].
 static func create(items: Array[UltraPlayerCollider]) -> UltraPlayerColliderSet:
 	var result := UltraPlayerColliderSet.new()

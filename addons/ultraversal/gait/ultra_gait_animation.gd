@@ -86,6 +86,14 @@ const UltraGaitPose := preload("res://addons/ultraversal/gait/ultra_gait_pose.gd
 #endregion
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"stance_half_width": UltraBodyFit.Rule.HEIGHT,
+		&"hand_rest": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 ## The pose of this animation at [param gait] (feet spaced by its current step length).
 func sample_pose(gait: UltraGaitState, into: UltraGaitPose = null) -> UltraGaitPose:
 	return sample_blend(self, self, gait, 0.0, into)

@@ -78,6 +78,13 @@ var _host_has_progress := false
 
 
 #region Public API
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"driver_layer": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## The channels this helper writes (see the class description).
 func get_channels() -> UltraAnimationChannels:
 	if channels_provider.is_valid():

@@ -19,12 +19,14 @@ extends UltraComponentHelper
 const UltraColliderRegistration := preload(
 	"res://addons/ultraversal/colliders/ultra_collider_registration.gd"
 )
-
 ## The colliders this state enables while it is active.
 @export var collider_set: UltraPlayerColliderSet:
 	set(value):
+		var changed := value != collider_set
 		collider_set = value
 		update_configuration_warnings()
+		if changed and _registration != null:
+			_register_again()
 
 ## The body's shape owners for [member collider_set] ([code]null[/code] before the state is ready).
 var registration: UltraColliderRegistration:
@@ -40,6 +42,13 @@ var slots: Dictionary:
 var _registration: UltraColliderRegistration
 var _slots: Dictionary = {}
 var _player: UltraPlayer
+
+
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"collider_set": UltraBodyFit.Rule.HEIGHT,
+	}
 
 
 ## Moves the colliders to [param new_slots] (slot → [Transform3D] relative to the body).
@@ -64,6 +73,23 @@ func _post_ready() -> void:
 		_slots = _player.body_slots
 	_registration.update(_slots)
 	_registration.disable()
+
+
+# A new set after ready (the body fit sets its copy): the old shape owners go, the new set's
+# come, enabled when the state is active.
+func _register_again() -> void:
+	var was_enabled := _registration.is_enabled()
+	var body := _registration.body
+	_registration.unregister()
+	_registration = null
+	if collider_set == null or not is_instance_valid(body):
+		return
+	_registration = collider_set.register(body)
+	_registration.update(_slots)
+	if was_enabled:
+		_registration.enable()
+	else:
+		_registration.disable()
 
 
 func _pre_enter() -> void:

@@ -38,6 +38,15 @@ var should_uncrouch := false
 var has_room := false
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"stand_up_check_shape": UltraBodyFit.Rule.HEIGHT,
+		&"stand_up_check_transform": UltraBodyFit.Rule.HEIGHT,
+		&"stand_up_check_motion": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 ## The first Crouching helper of [param component], or [code]null[/code].
 static func find_on(component: UltraComponent) -> UltraCrouchingHelper:
 	return (

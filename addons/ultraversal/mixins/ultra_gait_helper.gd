@@ -47,6 +47,15 @@ var _uses_host: UltraComponent
 var _uses: UltraUsesGaitStateHelper
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"ankle_height": UltraBodyFit.Rule.ANKLE,
+		&"walk_animation": UltraBodyFit.Rule.OWN,
+		&"run_animation": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## The thesis' blend: [code]invlerp(walk_top, run_top, clamp(|v|, walk_top, run_top))[/code].
 static func blend_for_speed(speed: float, walk_top: float, run_top: float) -> float:
 	if run_top <= walk_top or not is_finite(speed):

@@ -59,6 +59,12 @@ const CAST_CLEAR_PRIORITY := (1 << 30) + 100
 		rotate_model_with_body = value
 		update_configuration_warnings()
 
+@export_group("Body")
+## Whether the player sizes itself for its model's rig when ready ([UltraBodyFit]): capsules,
+## colliders, the feet's height, strides, ray heights, the reach band, the hang — measured from
+## the rig's rest pose. The mannequin fits as identity (nothing changes).
+@export var fit_to_rig := true
+
 @export_group("Debug")
 ## Whether casts are recorded for debug drawing and the replay ([method get_frame_casts]).
 @export var record_casts := true
@@ -105,6 +111,9 @@ var previous_position := Vector3.ZERO
 var previous_velocity := Vector3.ZERO
 ## The body parts' transforms relative to the body, by slot ([method set_body_slots]).
 var body_slots: Dictionary = {}
+## The fit applied when ready ([member fit_to_rig]): the rig's measures, the factors and what
+## changed; [code]null[/code] when the player was not fitted (off, or no [UltraPlayerModel]).
+var body_fit: UltraBodyFit
 
 var _frame_casts: Array[UltraCastRecord] = []
 var _last_frame_casts: Array[UltraCastRecord] = []
@@ -164,10 +173,34 @@ func _ready() -> void:
 		return
 	previous_position = global_position
 	previous_velocity = velocity
+	if fit_to_rig:
+		fit_body()
 	_frame_hooks = FrameHooks.new()
 	_frame_hooks.name = "FrameHooks"
 	_frame_hooks.player = self
 	add_child(_frame_hooks, false, Node.INTERNAL_MODE_BACK)
+
+
+## Measures [member model]'s rig ([method UltraRigProportions.of_model]) and fits the player to
+## it ([method UltraBodyFit.apply]); runs by itself when ready with [member fit_to_rig] on, before
+## the first state is entered. Bad measures are reported ([signal StateMachine.error_reported])
+## and nothing is changed. Returns the fit ([member body_fit]); [code]null[/code] without an
+## [UltraPlayerModel]. Call it once: a second call fits the fitted values again.
+func fit_body() -> UltraBodyFit:
+	var rig_model := model as UltraPlayerModel
+	if rig_model == null:
+		return null
+	body_fit = UltraBodyFit.of_model(rig_model)
+	if not body_fit.is_valid():
+		var message := "%s: no body fit, %s" % [get_path(), body_fit.error]
+		var server := get_node_or_null(^"/root/StateMachine") as UltraComponent.StateMachineScript
+		if server != null:
+			server.report_error(self, message)
+		else:
+			push_error("[ultraversal] " + message)
+		return body_fit
+	body_fit.apply(self)
+	return body_fit
 
 
 #region Directions

@@ -11,6 +11,13 @@ extends UltraVector3DriverFunction
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"value": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## Returns [member value].
 func execute(
 	_target: Vector3, _current: Vector3, _delta: float, _context: UltraDriverContext = null

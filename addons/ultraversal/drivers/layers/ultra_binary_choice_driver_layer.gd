@@ -25,6 +25,14 @@ extends UltraDriverLayerBase
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"layer_a": UltraBodyFit.Rule.OWN,
+		&"layer_b": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## Chooses [member layer_b] ([code]true[/code]) or [member layer_a] for this user.
 func select(use_layer_b: bool, context: UltraDriverContext = null) -> void:
 	var resolved := resolve_context(context)

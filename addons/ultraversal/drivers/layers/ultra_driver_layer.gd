@@ -87,6 +87,19 @@ extends UltraDriverLayerBase
 @export_group("")
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"core_x_offset": UltraBodyFit.Rule.HEIGHT,
+		&"core_y_offset": UltraBodyFit.Rule.HIP,
+		&"core_z_offset": UltraBodyFit.Rule.HEIGHT,
+		&"left_foot_position": UltraBodyFit.Rule.HEIGHT,
+		&"right_foot_position": UltraBodyFit.Rule.HEIGHT,
+		&"left_hand_position": UltraBodyFit.Rule.HEIGHT,
+		&"right_hand_position": UltraBodyFit.Rule.HEIGHT,
+	}
+
+
 ## The drivers assigned to the channels.
 func get_nested() -> Array[UltraDriverResource]:
 	var nested: Array[UltraDriverResource] = []

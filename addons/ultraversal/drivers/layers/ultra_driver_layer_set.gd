@@ -18,6 +18,13 @@ extends UltraDriverLayerBase
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"layers": UltraBodyFit.Rule.OWN,
+	}
+
+
 ## The layers, without empty slots.
 func get_nested() -> Array[UltraDriverResource]:
 	var nested: Array[UltraDriverResource] = []

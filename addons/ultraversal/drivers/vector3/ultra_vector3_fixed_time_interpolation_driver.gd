@@ -27,6 +27,13 @@ const UltraFixedTimeInterpolation := preload(
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"inner": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## The seconds left until the blend is complete, for this user.
 func get_time_left(context: UltraDriverContext = null) -> float:
 	var time_left: float = resolve_context(context).data_for(self).get(&"time_left", duration)

@@ -18,6 +18,13 @@ extends UltraVector3Driver
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"functions": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## The functions of the chain, without empty slots.
 func get_nested() -> Array[UltraDriverResource]:
 	var nested: Array[UltraDriverResource] = []

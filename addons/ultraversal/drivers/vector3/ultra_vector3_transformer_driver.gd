@@ -15,6 +15,13 @@ extends UltraVector3Driver
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"inner": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## The inner driver.
 func get_nested() -> Array[UltraDriverResource]:
 	var nested: Array[UltraDriverResource] = []
