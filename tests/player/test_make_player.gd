@@ -103,6 +103,8 @@ func test_the_written_player_walks_forward_headless() -> void:
 	var lines := Array(made.describe())
 	assert_has(lines, "guessed: LeftLowerArm ← mixamorig_LeftForeArm")
 	assert_has(lines, "missing (optional): LeftShoulder, RightShoulder, LeftToes, RightToes")
+	assert_almost_eq(made.proportions.height, UltraBodyFit.REFERENCE_HEIGHT, 1e-4, "measured")
+	assert_has(lines, "body fit: identity (the mannequin's measures: nothing changes)")
 	var player := (load(made.path) as PackedScene).instantiate() as ParkourPlayer
 	assert_not_null(player, "the written scene is a player")
 	level.add_floor()
@@ -114,6 +116,7 @@ func test_the_written_player_walks_forward_headless() -> void:
 		assert_eq(Array(animator._get_configuration_warnings()), [], "%s" % animator.name)
 	var recorder := player.get_node("ReplayRecorder") as UltraReplayRecorder
 	assert_eq(recorder.skeleton, model.skeleton, "the replay records the new skeleton")
+	assert_true(player.body_fit.is_identity(), "its bones measured through the bone map")
 	await step_physics(10)
 	var start := player.global_position
 	hold(&"move_forward")

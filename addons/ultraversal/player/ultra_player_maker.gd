@@ -10,11 +10,13 @@ extends RefCounted
 ## the guessed [BoneMap] is set on the model when the bones are not named as Godot's humanoid
 ## profile names them. Every reference of the template to its old model, skeleton or model scene
 ## (the replay recorder's skeleton, the debug replay's model) points to the new ones. Nothing is
-## written when a required bone is missing or a limb cannot be solved; the result says why.
+## written when a required bone is missing or a limb cannot be solved; the result says why. The
+## result also lists the rig's measures and the body fit they imply ([UltraBodyFit]), which the
+## player applies when ready ([member UltraPlayer.fit_to_rig]).
 ## [codeblock]
 ## var made := UltraPlayerMaker.make(character_scene_path, player_template_path)
 ## for line in made.describe():
-##     print(line)   # guessed: LeftLowerArm ← mixamorig:LeftForeArm, …, written: …
+##     print(line)   # guessed: LeftLowerArm ← mixamorig:LeftForeArm, …, body fit: …, written: …
 ## [/codeblock]
 
 
@@ -28,9 +30,17 @@ class Result:
 	## The bone guess ([code]null[/code] when the character could not be read).
 	var guess: UltraBoneGuesser.Result
 
-	## What was guessed and could not be, what was written or why not, as lines.
+	## The rig's measures in the made player ([code]null[/code] when no player was made).
+	var proportions: UltraRigProportions
+	## The body fit those measures imply ([UltraBodyFit]; the player applies it when ready).
+	var fit: UltraBodyFit
+
+	## What was guessed and could not be, the measures and their fit, what was written or why
+	## not, as lines.
 	func describe() -> PackedStringArray:
 		var lines := PackedStringArray() if guess == null else guess.describe()
+		if fit != null:
+			lines.append_array(fit.describe())
 		lines.append("error: %s" % error if path.is_empty() else "written: %s" % path)
 		return lines
 
@@ -81,6 +91,9 @@ static func make(source_path: String, template_path: String, output_path: String
 	var player := template.instantiate()
 	var error := _replace_model(player, character, skeleton, result.guess, source)
 	if error.is_empty():
+		var models := player.find_children("*", "UltraPlayerModel", true, false)
+		result.proportions = UltraRigProportions.of_model(models[0] as UltraPlayerModel)
+		result.fit = UltraBodyFit.of(result.proportions)
 		var path := output_path
 		if path.is_empty():
 			var base := source_path.get_file().get_basename()

@@ -105,25 +105,25 @@ static func measure(
 
 
 ## Measures the rig of [param model] with the bone names of its animators (head, left leg,
-## left arm) and its head animator's eye offset.
+## left arm; through their [BoneMap] where they have one) and its head animator's eye offset.
 static func of_model(model: UltraPlayerModel) -> UltraRigProportions:
 	if model == null or model.skeleton == null:
 		var empty := UltraRigProportions.new()
 		empty.missing.append("skeleton")
 		return empty
-	var head := &"Head" if model.head == null else model.head.head_bone
+	var head := &"Head" if model.head == null else model.head.mapped_bone_name(model.head.head_bone)
 	var eye_offset := Vector3(0.0, 0.1, -0.09) if model.head == null else model.head.eye_offset
 	var leg := model.left_leg
 	var arm := model.left_arm
 	return measure(
 		model.skeleton,
 		head,
-		&"" if leg == null else leg.upper_bone,
-		&"" if leg == null else leg.lower_bone,
-		&"" if leg == null else leg.end_bone,
-		&"" if arm == null else arm.upper_bone,
-		&"" if arm == null else arm.lower_bone,
-		&"" if arm == null else arm.end_bone,
+		&"" if leg == null else leg.mapped_bone_name(leg.upper_bone),
+		&"" if leg == null else leg.mapped_bone_name(leg.lower_bone),
+		&"" if leg == null else leg.mapped_bone_name(leg.end_bone),
+		&"" if arm == null else arm.mapped_bone_name(arm.upper_bone),
+		&"" if arm == null else arm.mapped_bone_name(arm.lower_bone),
+		&"" if arm == null else arm.mapped_bone_name(arm.end_bone),
 		eye_offset
 	)
 
