@@ -38,6 +38,8 @@ func before_each() -> void:
 
 func after_each() -> void:
 	watched_wall = null
+	if get_tree().physics_frame.is_connected(_watch_overlap):
+		get_tree().physics_frame.disconnect(_watch_overlap)
 	super()
 
 
@@ -55,7 +57,7 @@ func spawn_rig(height: float, fit: bool = true) -> ParkourPlayer:
 	level.add_child(player)
 	var skeleton := player.player_model.skeleton
 	skeleton.skeleton_updated.connect(_capture_extremities.bind(skeleton))
-	player.get_tree().physics_frame.connect(_watch_overlap)
+	get_tree().physics_frame.connect(_watch_overlap)
 	await step_physics(20)
 	return player
 
@@ -72,13 +74,6 @@ func _capture_extremities(skeleton: Skeleton3D) -> void:
 func _watch_overlap() -> void:
 	if watched_wall != null and is_instance_valid(player) and player.is_inside_tree():
 		deepest_overlap = maxf(deepest_overlap, overlap_depth(watched_wall))
-
-
-func _stop_watching() -> void:
-	if is_instance_valid(player) and player.is_inside_tree():
-		var tree := player.get_tree()
-		if tree.physics_frame.is_connected(_watch_overlap):
-			tree.physics_frame.disconnect(_watch_overlap)
 
 
 ## How far the ankles (the feet bones) are from the rig's rest ankle height above the floor
@@ -153,7 +148,6 @@ func _parkour_line(height: float) -> void:
 	assert_almost_eq(player.body_fit.proportions.height, height, 0.005, "the rig's height")
 	_check_standing(height)
 	await _vault_onto_box(height)
-	_stop_watching()
 	assert_all_finite()
 	assert_no_engine_errors()
 
@@ -163,7 +157,6 @@ func _ledge_line(height: float) -> void:
 	await spawn_rig(height)
 	_check_standing(height)
 	await _catch_and_climb(height)
-	_stop_watching()
 	assert_bones_finite()
 	assert_all_finite()
 	assert_no_engine_errors()
@@ -198,7 +191,6 @@ func test_without_the_fit_a_1_5_m_rig_misses_the_floor_or_the_edge() -> void:
 		standing > ANKLE_TOLERANCE or hanging > HAND_TOLERANCE,
 		"unfitted: ankles %.3f m off the rig's, hands %.3f m off the edge" % [standing, hanging]
 	)
-	_stop_watching()
 
 
 func test_the_reference_is_the_mannequins_own_measures() -> void:
