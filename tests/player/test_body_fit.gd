@@ -353,3 +353,15 @@ static func _proportions(
 	rig.hip_height = hip
 	rig.shoulder_height = shoulder
 	return rig
+
+
+func test_a_class_table_merges_its_base_classes() -> void:
+	var hanging := ParkourHanging.new()
+	var table := UltraBodyFit.table_of(hanging)
+	assert_eq(table.get(&"sway_amplitude"), UltraBodyFit.Rule.HEIGHT, "its own length")
+	assert_eq(table.get(&"brace_height"), UltraBodyFit.Rule.LEG, "its base's length")
+	assert_eq(table.get(&"ledge_data"), UltraBodyFit.Rule.OWN, "its base's resource")
+	var plain := Node.new()
+	assert_eq(UltraBodyFit.table_of(plain), {}, "no script: no table")
+	plain.free()
+	hanging.free()
