@@ -365,3 +365,29 @@ func test_a_class_table_merges_its_base_classes() -> void:
 	assert_eq(UltraBodyFit.table_of(plain), {}, "no script: no table")
 	plain.free()
 	hanging.free()
+
+
+func test_curves_in_metres_are_scaled_in_a_copy() -> void:
+	var fit := UltraBodyFit.of(_proportions(2.0, 1.9, 0.95, 0.6, 0.09, 1.05, 1.6))
+	var curve := Curve.new()
+	curve.min_value = -0.05
+	curve.max_value = 0.07
+	curve.add_point(Vector2(0.0, 0.0))
+	curve.add_point(Vector2(0.5, 0.07), 0.1, -0.1)
+	curve.add_point(Vector2(1.0, -0.05))
+	var walk := UltraGaitAnimation.new()
+	walk.hand_y_offset_curve = curve
+	walk.foot_z_curve = curve
+	var gait := UltraGaitHelper.new()
+	gait.walk_animation = walk
+	fit.apply(gait)
+	var k := fit.factor(UltraBodyFit.Rule.ARM)
+	var fitted := gait.walk_animation.hand_y_offset_curve
+	assert_true(fitted != curve, "a copy")
+	assert_almost_eq(curve.get_point_position(1).y, 0.07, 1e-7, "the original untouched")
+	assert_almost_eq(fitted.get_point_position(1).y, 0.07 * k, 1e-6, "a value × the arm factor")
+	assert_almost_eq(fitted.get_point_position(2).y, -0.05 * k, 1e-6, "below zero too")
+	assert_almost_eq(fitted.get_point_left_tangent(1), 0.1 * k, 1e-6, "its tangents")
+	assert_almost_eq(fitted.max_value, 0.07 * k, 1e-6, "its range widened")
+	assert_true(gait.walk_animation.foot_z_curve == curve, "a curve of no length kept")
+	gait.free()

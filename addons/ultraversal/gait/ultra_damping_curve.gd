@@ -28,6 +28,13 @@ const UltraDamping := preload("res://addons/ultraversal/drivers/interpolation/ul
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"curve": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## The curve's value at [param offset] (0 without a curve).
 func sample(offset: float) -> float:
 	return 0.0 if curve == null else curve.sample(offset)

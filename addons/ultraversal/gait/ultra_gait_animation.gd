@@ -89,6 +89,13 @@ const UltraGaitPose := preload("res://addons/ultraversal/gait/ultra_gait_pose.gd
 ## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
 static func body_fit_table() -> Dictionary:
 	return {
+		&"core_y_offset_curve": UltraBodyFit.Rule.HIP,
+		&"core_x_offset_curve": UltraBodyFit.Rule.HEIGHT,
+		&"stance_foot_y_offset_curve": UltraBodyFit.Rule.LEG,
+		&"swing_foot_y_offset_curve": UltraBodyFit.Rule.LEG,
+		&"hand_x_offset_curve": UltraBodyFit.Rule.ARM,
+		&"hand_y_offset_curve": UltraBodyFit.Rule.ARM,
+		&"hand_z_offset_curve": UltraBodyFit.Rule.ARM,
 		&"stance_half_width": UltraBodyFit.Rule.HEIGHT,
 		&"hand_rest": UltraBodyFit.Rule.HEIGHT,
 	}

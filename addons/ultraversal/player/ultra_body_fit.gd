@@ -23,11 +23,11 @@ extends RefCounted
 ##     return {&"check_height": UltraBodyFit.Rule.HEIGHT}
 ## [/codeblock]
 ## [method apply] walks the player's nodes and the resources they hold, multiplies every listed
-## [float], [Vector2], [Vector3] or [Transform3D] origin, and scales shapes
-## ([constant SHAPE_SIZES]). A resource is never changed in place: each one met is duplicated
-## once per [method apply] (what several nodes of the player share stays shared among them) and
-## the copy is set back, so two players of different sizes can share one scene and its
-## [code].tres[/code] files.
+## [float], [Vector2], [Vector3] or [Transform3D] origin, scales shapes
+## ([constant SHAPE_SIZES]) and the values of [Curve]s (a gait's bob and swing in metres). A
+## resource is never changed in place: each one met is duplicated once per [method apply] (what
+## several nodes of the player share stays shared among them) and the copy is set back, so two
+## players of different sizes can share one scene and its [code].tres[/code] files.
 ## [br][br]A rig of the mannequin's measures fits as [b]identity[/b] ([method is_identity]):
 ## [method apply] then changes nothing at all. Bad measures (a missing bone, a height out of
 ## [constant MIN_HEIGHT]…[constant MAX_HEIGHT], a factor out of
@@ -349,17 +349,45 @@ func _fitted_resource(resource: Resource, rule: Rule, where: String) -> Resource
 		return _copies[resource]
 	var sizes: Array = SHAPE_SIZES.get(StringName(resource.get_class()), [])
 	var table := table_of(resource)
-	if table.is_empty() and (sizes.is_empty() or rule == Rule.NONE):
+	var values_fitted := resource.get_script() == null and _factor_rule(rule)
+	var is_curve := resource is Curve and values_fitted
+	if table.is_empty() and not is_curve and (sizes.is_empty() or not values_fitted):
 		_copies[resource] = resource
 		return resource
 	var copy := resource.duplicate(false)
 	_copies[resource] = copy
-	if resource.get_script() == null:
+	if is_curve:
+		_fit_curve(copy as Curve, rule, where)
+	elif values_fitted:
 		for size: StringName in sizes:
 			_fit_property(copy, size, rule, rule, where)
 	for property: StringName in table:
 		_fit_property(copy, property, table[property] as Rule, rule, where)
 	return copy
+
+
+# Multiplies every point's value of [param curve] (a copy) and its tangents by the rule's factor,
+# and its value range with them (widened first, narrowed last, so no point is clamped).
+func _fit_curve(curve: Curve, rule: Rule, where: String) -> void:
+	var k := factor(rule)
+	if k == 1.0:
+		return
+	if k > 1.0:
+		curve.max_value *= k
+		curve.min_value *= k
+	for i in curve.point_count:
+		var position := curve.get_point_position(i)
+		curve.set_point_value(i, position.y * k)
+		curve.set_point_left_tangent(i, curve.get_point_left_tangent(i) * k)
+		curve.set_point_right_tangent(i, curve.get_point_right_tangent(i) * k)
+	if k < 1.0:
+		curve.min_value *= k
+		curve.max_value *= k
+	changes.append("%s: %d points ×%.3f (%s)" % [where, curve.point_count, k, _rule_name(rule)])
+
+
+static func _factor_rule(rule: Rule) -> bool:
+	return rule != Rule.NONE and rule != Rule.INHERIT and rule != Rule.OWN
 
 
 static func _rule_name(rule: Rule) -> String:

@@ -25,6 +25,15 @@ extends UltraVector3DriverFunction
 		emit_changed()
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"x_over_time": UltraBodyFit.Rule.INHERIT,
+		&"y_over_time": UltraBodyFit.Rule.INHERIT,
+		&"z_over_time": UltraBodyFit.Rule.INHERIT,
+	}
+
+
 ## Sets the progress (0 → 1) this user samples the curves at.
 func set_progress(progress: float, context: UltraDriverContext = null) -> void:
 	resolve_context(context).data_for(self)[&"progress"] = progress
