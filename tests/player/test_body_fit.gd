@@ -261,6 +261,9 @@ func test_factors_follow_their_formulas() -> void:
 	assert_almost_eq(moved.origin.y, 0.7 / 0.87, 1e-6, "a transform's origin")
 	assert_eq(moved.basis, Basis(Vector3.UP, 1.0), "its basis kept")
 	assert_eq(fit.fit_value("text", UltraBodyFit.Rule.HEIGHT), "text", "not a length: unchanged")
+	var sole := UltraBodyFit.of(_proportions(1.82, 1.72, 0.87, 0.54, 0.0, 0.95, 1.46))
+	assert_true(sole.is_valid(), "a foot bone at the sole is a rig's convention: %s" % sole.error)
+	assert_eq(sole.factor(UltraBodyFit.Rule.ANKLE), 0.0, "the ankles' targets on the floor")
 
 
 func test_apply_fits_a_copy_and_leaves_the_shared_resources_alone() -> void:

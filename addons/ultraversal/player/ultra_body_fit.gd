@@ -85,7 +85,8 @@ const REFERENCE_SHOULDER_HEIGHT := 1.46
 const MIN_HEIGHT := 0.5
 ## The tallest rig fitted, metres.
 const MAX_HEIGHT := 3.0
-## The smallest factor fitted (a limb a quarter of the mannequin's).
+## The smallest factor fitted (a limb a quarter of the mannequin's); the ankle's may be 0 (a
+## foot bone at the sole).
 const MIN_FACTOR := 0.25
 ## The largest factor fitted.
 const MAX_FACTOR := 4.0
@@ -302,7 +303,9 @@ func _compute() -> void:
 	_factors[Rule.HIP] = rig.hip_height / REFERENCE_HIP_HEIGHT
 	for rule in range(Rule.HEIGHT, Rule.INHERIT):
 		var k := _factors[rule]
-		if not is_finite(k) or k < MIN_FACTOR or k > MAX_FACTOR:
+		# A foot bone at the sole (ankle 0) is a rig's convention, not a bad measure.
+		var low := 0.0 if rule == Rule.ANKLE else MIN_FACTOR
+		if not is_finite(k) or k < low or k > MAX_FACTOR:
 			error = (
 				"the %s factor %.3f is out of %.2f…%.2f"
 				% [str(Rule.keys()[rule]).to_lower(), k, MIN_FACTOR, MAX_FACTOR]
