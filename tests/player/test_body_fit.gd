@@ -76,10 +76,10 @@ func _watch_overlap() -> void:
 		deepest_overlap = maxf(deepest_overlap, overlap_depth(watched_wall))
 
 
-## How far the ankles (the feet bones) are from the rig's rest ankle height above the floor
-## (y 0), the worse of the two, metres.
-func ankle_error() -> float:
-	var ankle := UltraRigProportions.of_model(player.player_model).ankle_height
+## How far the ankles (the feet bones) are from the rig's rest ankle height above the floor at
+## [param floor_y], the worse of the two, metres.
+func ankle_error(floor_y: float = 0.0) -> float:
+	var ankle := floor_y + UltraRigProportions.of_model(player.player_model).ankle_height
 	return maxf(absf(feet[0].y - ankle), absf(feet[1].y - ankle))
 
 
@@ -138,6 +138,12 @@ func _catch_and_climb(height: float) -> void:
 	assert_almost_eq(player.global_position.y, LEDGE_TOP, 0.02, "%.1f m: on the top" % height)
 	assert_lt(player.global_position.z, FACE_Z - 0.3, "beyond the edge")
 	assert_lt(deepest_overlap, 0.005, "%.1f m: the body never in the wall" % height)
+	await step_physics(20)
+	assert_lt(
+		ankle_error(LEDGE_TOP),
+		ANKLE_TOLERANCE,
+		"%.1f m: standing on the top, the ankles %s at the rig's" % [height, feet]
+	)
 
 
 func _parkour_line(height: float) -> void:
