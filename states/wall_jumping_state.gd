@@ -28,6 +28,13 @@ extends ParkourAirState
 @export var turn_look := true
 
 
+## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
+static func body_fit_table() -> Dictionary:
+	return {
+		&"ledge_data": UltraBodyFit.Rule.OWN,
+	}
+
+
 func _enter() -> void:
 	var body := player
 	var normal := Vector3.BACK if ledge_data == null else ledge_data.wall_normal

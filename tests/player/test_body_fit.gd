@@ -400,3 +400,35 @@ func test_curves_in_metres_are_scaled_in_a_copy() -> void:
 	assert_almost_eq(fitted.max_value, 0.07 * k, 1e-6, "its range widened")
 	assert_true(gait.walk_animation.foot_z_curve == curve, "a curve of no length kept")
 	gait.free()
+
+
+func test_a_node_that_holds_a_fitted_resource_unlisted_gets_the_copy_too() -> void:
+	var fit := UltraBodyFit.of(_proportions(2.0, 1.9, 0.95, 0.6, 0.09, 1.05, 1.6))
+	var holder_script := GDScript.new()
+	holder_script.source_code = "extends Node\n@export var held: Resource\n"
+	assert_eq(holder_script.reload(), OK, "the holder compiles")
+	var shared := load(STANDING_COLLIDERS) as UltraPlayerColliderSet
+	var root := Node.new()
+	var helper := UltraCollidersHelper.new()
+	helper.collider_set = shared
+	root.add_child(helper)
+	var holder := Node.new()
+	holder.set_script(holder_script)
+	holder.set(&"held", shared)
+	root.add_child(holder)
+	fit.apply(root)
+	assert_true(helper.collider_set != shared, "the helper fits a copy")
+	var held: Resource = holder.get(&"held")
+	assert_true(held == helper.collider_set, "the unlisted holder shares it")
+	root.free()
+
+
+func test_a_measure_within_2_percent_of_the_mannequins_keeps_the_tuned_values() -> void:
+	var near := UltraBodyFit.of(_proportions(1.79, 1.70, 0.87, 0.55, 0.09, 0.96, 1.47))
+	assert_true(near.is_valid(), near.error)
+	assert_eq(near.factor(UltraBodyFit.Rule.HEIGHT), 1.0, "1.79 m: within 2 %, ×1")
+	assert_eq(near.factor(UltraBodyFit.Rule.ARM), 1.0, "0.55 m arms: ×1")
+	assert_almost_eq(near.factor(UltraBodyFit.Rule.ANKLE), 0.09 / 0.08, 1e-9, "the ankles: ×1.125")
+	assert_false(near.is_identity(), "the ankles still fitted")
+	var far := UltraBodyFit.of(_proportions(1.75, 1.65, 0.87, 0.54, 0.08, 0.95, 1.46))
+	assert_almost_eq(far.factor(UltraBodyFit.Rule.HEIGHT), 1.75 / 1.82, 1e-9, "3.8 % off: fitted")

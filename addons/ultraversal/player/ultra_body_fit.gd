@@ -15,6 +15,7 @@ extends RefCounted
 ## ankle  = rig.ankle_height / REFERENCE_ANKLE_HEIGHT  # the feet's targets above the floor
 ## hip    = rig.hip_height / REFERENCE_HIP_HEIGHT      # the pelvis' drop (crouch, crawl)
 ## [/codeblock]
+## A factor within [constant SNAP_TOLERANCE] of 1 is 1.
 ## Which length follows which factor is declared by each class, not scattered in code: a script
 ## (a state, an ability, a helper, a resource) lists its lengths in a static method named
 ## [constant TABLE]:
@@ -90,8 +91,10 @@ const MAX_HEIGHT := 3.0
 const MIN_FACTOR := 0.25
 ## The largest factor fitted.
 const MAX_FACTOR := 4.0
-## Factors this close to 1 count as 1: the fit is identity ([method is_identity]).
-const IDENTITY_TOLERANCE := 1e-4
+## A factor this close to 1 is 1: a measure within 2 % of the mannequin's keeps the values as
+## tuned (tuned values have margins of more than that; a scripted run stays as it was tuned), and
+## a rig whose every factor is 1 fits as identity ([method is_identity]).
+const SNAP_TOLERANCE := 0.02
 
 ## The sizes of Godot's primitive shapes, scaled by the rule of the property holding the shape.
 const SHAPE_SIZES := {
@@ -149,13 +152,13 @@ func is_valid() -> bool:
 	return error.is_empty()
 
 
-## Whether every factor is 1 (within [constant IDENTITY_TOLERANCE]): the rig is built like the
-## mannequin and [method apply] changes nothing.
+## Whether every factor is 1 (each measure within [constant SNAP_TOLERANCE] of the mannequin's):
+## the rig is built like the mannequin and [method apply] changes nothing.
 func is_identity() -> bool:
 	if not is_valid():
 		return false
 	for rule in range(Rule.HEIGHT, Rule.INHERIT):
-		if absf(_factors[rule] - 1.0) > IDENTITY_TOLERANCE:
+		if _factors[rule] != 1.0:
 			return false
 	return true
 
@@ -196,6 +199,10 @@ func apply(root: Node) -> int:
 		var path := "." if node == root else str(root.get_path_to(node))
 		for property: StringName in table:
 			_fit_property(node, property, table[property] as Rule, Rule.NONE, path)
+	# A node that holds a fitted resource without listing it (a state reading the abilities'
+	# ledge data) gets the copy too: no node keeps an original the others replaced.
+	for node in nodes:
+		_share_copies(node)
 	_copies.clear()
 	return changes.size()
 
@@ -312,6 +319,8 @@ func _compute() -> void:
 			)
 			_factors.fill(1.0)
 			return
+		if absf(k - 1.0) <= SNAP_TOLERANCE:
+			_factors[rule] = 1.0
 
 
 # Fits one property of [param object] by [param rule] ([param incoming]: the rule that led here,
@@ -367,6 +376,17 @@ func _fitted_resource(resource: Resource, rule: Rule, where: String) -> Resource
 	for property: StringName in table:
 		_fit_property(copy, property, table[property] as Rule, rule, where)
 	return copy
+
+
+# Sets the fitted copy in every stored property of [param node] that still holds an original.
+func _share_copies(node: Node) -> void:
+	for property in node.get_property_list():
+		if property["type"] != TYPE_OBJECT or not (property["usage"] & PROPERTY_USAGE_STORAGE):
+			continue
+		var property_name := StringName(property["name"] as String)
+		var value: Variant = node.get(property_name)
+		if value is Resource and _copies.has(value) and _copies[value] != value:
+			node.set(property_name, _copies[value])
 
 
 # Multiplies every point's value of [param curve] (a copy) and its tangents by the rule's factor,
