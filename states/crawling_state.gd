@@ -113,6 +113,8 @@ var touch_downs := 0
 ## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
 static func body_fit_table() -> Dictionary:
 	return {
+		&"arm_spot": UltraBodyFit.Rule.HEIGHT,
+		&"leg_spot": UltraBodyFit.Rule.HEIGHT,
 		&"core_y_offset": UltraBodyFit.Rule.HIP,
 		&"extremity_displacement_threshold": UltraBodyFit.Rule.HEIGHT,
 		&"step_lead": UltraBodyFit.Rule.HEIGHT,

@@ -43,6 +43,9 @@ var looking_back := false
 ## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
 static func body_fit_table() -> Dictionary:
 	return {
+		&"foot_ray_cast_v_range": UltraBodyFit.Rule.LEG,
+		&"body_z_offset_range": UltraBodyFit.Rule.HEIGHT,
+		&"foot_spread": UltraBodyFit.Rule.HEIGHT,
 		&"ankle_height": UltraBodyFit.Rule.ANKLE,
 	}
 

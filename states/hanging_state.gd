@@ -25,6 +25,7 @@ var hang_time := 0.0
 ## The lengths the body fit scales ([UltraBodyFit]), each by the measure it follows.
 static func body_fit_table() -> Dictionary:
 	return {
+		&"foot_offset": UltraBodyFit.Rule.HEIGHT,
 		&"sway_amplitude": UltraBodyFit.Rule.HEIGHT,
 	}
 

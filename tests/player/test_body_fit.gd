@@ -432,3 +432,33 @@ func test_a_measure_within_2_percent_of_the_mannequins_keeps_the_tuned_values() 
 	assert_false(near.is_identity(), "the ankles still fitted")
 	var far := UltraBodyFit.of(_proportions(1.75, 1.65, 0.87, 0.54, 0.08, 0.95, 1.46))
 	assert_almost_eq(far.factor(UltraBodyFit.Rule.HEIGHT), 1.75 / 1.82, 1e-9, "3.8 % off: fitted")
+
+
+func _crawl(height: float) -> void:
+	level.add_floor()
+	await spawn_rig(height)
+	hold(&"crouch")
+	hold(&"move_forward")
+	assert_true(await until_state("Crawling", 10), "%.1f m crawls: %s" % [height, states])
+	await step_physics(120)
+	release_all()
+	var crawling := player.get_node("States/Crawling") as ParkourCrawling
+	assert_gt(crawling.touch_downs, 4, "%.1f m: the limbs step" % height)
+	assert_lt(player.global_position.z, -1.0, "%.1f m: went forward" % height)
+	assert_almost_eq(player.global_position.y, 0.0, 0.02, "%.1f m: on the floor" % height)
+	assert_lt(
+		collider_top(),
+		0.6 * player.body_fit.factor(UltraBodyFit.Rule.HEIGHT),
+		"%.1f m: the crawl's collider fits a vent of its size" % height
+	)
+	assert_bones_finite()
+	assert_all_finite()
+	assert_no_engine_errors()
+
+
+func test_a_1_5_m_rig_crawls() -> void:
+	await _crawl(1.5)
+
+
+func test_a_2_0_m_rig_crawls() -> void:
+	await _crawl(2.0)
