@@ -462,3 +462,40 @@ func test_a_1_5_m_rig_crawls() -> void:
 
 func test_a_2_0_m_rig_crawls() -> void:
 	await _crawl(2.0)
+
+
+## Climbs a 1.5 m wide shaft (tests/player_states/test_wall_jump.gd's) by wall jumps to its
+## 6 m top and out, the body never in a wall.
+func _shaft(height: float) -> void:
+	level.add_floor()
+	var near := add_wall(6.0, -0.45, 3.0)
+	level.add_box(Vector3(3.0, 6.0, 1.0), Vector3(0, 3.0, 1.55))
+	watched_wall = near
+	await spawn_rig(height)
+	var caught := false
+	for i in 60:
+		await tap(&"jump")
+		await step_physics(3)
+		if states.has("CatchingLedge"):
+			caught = await step_until(on_ledge, 30)
+			break
+	assert_true(caught, "%.1f m catches the top: %s" % [height, states])
+	assert_gt(states.count("WallJumping"), 1, "%.1f m: wall to wall: %s" % [height, states])
+	await step_physics(10)
+	assert_lt(hand_error(), HAND_TOLERANCE, "%.1f m: hands %s on the edge" % [height, hands])
+	hold(&"move_forward")
+	await tap(&"jump")
+	release_all()
+	await step_physics(70)
+	assert_almost_eq(player.global_position.y, 6.0, 0.02, "%.1f m climbed out" % height)
+	assert_lt(deepest_overlap, 0.005, "%.1f m: the body never in the near wall" % height)
+	assert_bones_finite()
+	assert_no_engine_errors()
+
+
+func test_a_1_5_m_rig_wall_jumps_up_a_shaft() -> void:
+	await _shaft(1.5)
+
+
+func test_a_2_0_m_rig_wall_jumps_up_a_shaft() -> void:
+	await _shaft(2.0)
