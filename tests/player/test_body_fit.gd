@@ -44,13 +44,16 @@ func after_each() -> void:
 
 
 ## The real player with a humanoid rig [param height] metres tall (RigBuilder, T rest, facing
-## +Z, in metres) at the origin, fitted or not ([param fit]); settles 20 frames.
-func spawn_rig(height: float, fit: bool = true) -> ParkourPlayer:
+## +Z, in metres) at the origin looking along [param look_yaw], fitted or not ([param fit]);
+## settles 20 frames.
+func spawn_rig(height: float, fit: bool = true, look_yaw: float = 0.0) -> ParkourPlayer:
 	var rig := RigBuilder.humanoid_skeleton(
 		RigBuilder.Rest.T, true, 1.0, RigBuilder.size_for(height)
 	)
 	player = RigBuilder.player_with(rig)
 	player.fit_to_rig = fit
+	player.look_angle = Vector2(look_yaw, 0.0)
+	player.body_y_rotation = look_yaw
 	var jumping := player.get_node_or_null(^"States/Jumping") as ParkourJumping
 	if jumping != null:
 		jumping.tap_height_share = 1.0
@@ -464,14 +467,15 @@ func test_a_2_0_m_rig_crawls() -> void:
 	await _crawl(2.0)
 
 
-## Climbs a 1.5 m wide shaft (tests/player_states/test_wall_jump.gd's) by wall jumps to its
-## 6 m top and out, the body never in a wall.
+## Climbs a 1.5 m wide shaft (tests/player_states/test_wall_jump.gd's, turned to run along X:
+## the walls' normals are not the ledge data's default) by wall jumps to its 6 m top and out,
+## the body never in a wall.
 func _shaft(height: float) -> void:
 	level.add_floor()
-	var near := add_wall(6.0, -0.45, 3.0)
-	level.add_box(Vector3(3.0, 6.0, 1.0), Vector3(0, 3.0, 1.55))
+	var near := level.add_box(Vector3(1.0, 6.0, 3.0), Vector3(-0.95, 3.0, 0.0))
+	level.add_box(Vector3(1.0, 6.0, 3.0), Vector3(1.55, 3.0, 0.0))
 	watched_wall = near
-	await spawn_rig(height)
+	await spawn_rig(height, true, PI * 0.5)
 	var caught := false
 	for i in 60:
 		await tap(&"jump")
