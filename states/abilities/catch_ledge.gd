@@ -6,7 +6,7 @@ extends UltraAbility
 ## WallJumping and moving or pushing towards a wall, finds its top edge within the hands' reach
 ## and switches to CatchingLedge.
 ##
-## Four checks, each a recorded cast the debug drawing and the replay colour green or red:
+## Five checks, each a recorded cast the debug drawing and the replay colour green or red:
 ## [br]1. [code]ledge/wall/<i>[/code]: a column of forward rays at chest-to-head height; the
 ## highest that hits a near-vertical face (normal within [member max_wall_angle] of horizontal)
 ## is the wall. A face leaning more is refused and its ray marked failed.
@@ -17,11 +17,16 @@ extends UltraAbility
 ## [member max_reach] and at least [member min_above_feet] above the feet; while Jumping (when
 ## the Vault competes) also at least [member min_reach] above the feet or above the ground the
 ## jump left: lower tops are the Vault's.
-## [br]3. [code]ledge/hands_room[/code]: a sphere just above the edge must be free.
+## [br]3. [code]ledge/hang_floor[/code]: a ray down at the hang; a floor there less than
+## [member min_reach] below the top (a low wall met falling) refuses the catch, a lower one is
+## where the feet stand.
+## [br]4. [code]ledge/hands_room[/code]: a sphere just above the edge must be free.
 ## [br]A ledge let go of by a drop or a wall jump is not caught again within
 ## [member ParkourLedgeData.no_catch_window].
 
 const AbilityWarnings := preload("ability_warnings.gd")
+## How far below the top the ray looking for a floor under the hang starts, metres.
+const HANG_FLOOR_RAY_DROP := 0.05
 
 @export_group("Ledge")
 ## Where the found ledge goes (the ledge states read the same resource).
@@ -130,7 +135,12 @@ func find_ledge(player: UltraPlayer) -> bool:
 			return false
 	ledge_data.set_hands(grips[0].point, grips[1].point, normal)
 	ledge_data.hang_floor = -INF
-	ledge_data.hang_floor = floor_under_hang(player, ledge_data)
+	var hang_floor := floor_under_hang(player, ledge_data)
+	if not is_high_enough(ledge_data.top_height, hang_floor, hang_floor, min_reach):
+		# A low wall on the ground in front of the body (met falling, not jumping): its top is
+		# the Vault's and a landing's, not a ledge to hang from.
+		return false
+	ledge_data.hang_floor = hang_floor
 	ledge_data.wall_point = wall.point
 	ledge_data.collider = wall.collider
 	ledge_data.catch_velocity = player.velocity
@@ -186,11 +196,13 @@ func find_wall(player: UltraPlayer) -> UltraCastRecord:
 
 
 ## The floor under the hang of [param data] (global y), when one is higher than the feet would
-## hang (a low wall standing on the ground: the feet stand on it); −INF for none. One ray down
-## at the hang, recorded as [code]ledge/hang_floor[/code] (a hit is no refusal).
+## hang (a wall standing on the ground: the feet stand on it); −INF for none. One ray down at
+## the hang from just below the top, recorded as [code]ledge/hang_floor[/code]. A floor less
+## than [member min_reach] below the top refuses the catch (in [method find_ledge]): the wall is
+## low enough to vault, whatever state the body is in.
 func floor_under_hang(player: UltraPlayer, data: ParkourLedgeData) -> float:
 	var hang := data.hang_position()
-	var from := Vector3(hang.x, data.top_height - 1.0, hang.z)
+	var from := Vector3(hang.x, data.top_height - HANG_FLOOR_RAY_DROP, hang.z)
 	var record := player.ray_cast(
 		from, hang + Vector3.DOWN * 0.05, false, false, "ledge/hang_floor"
 	)

@@ -216,3 +216,40 @@ func test_a_3_6_m_top_is_not_caught_from_a_standing_jump_at_the_wall() -> void:
 	release_all()
 	assert_false(states.has("CatchingLedge"), "out of reach: %s" % [states])
 	assert_no_engine_errors()
+
+
+## Jumps from [param run_up] frames of running 4 m before a box [param top] high and returns the
+## lowest the body went in the next two seconds.
+func _fall_at_a_box(top: float, run_up: int) -> float:
+	level.add_floor()
+	level.add_box(Vector3(2, top, 1.5), Vector3(0, top * 0.5, -4.75))
+	await spawn(Vector3.ZERO)
+	hold(&"move_forward")
+	await step_physics(run_up)
+	await tap(&"jump")
+	var lowest := INF
+	for _i in 120:
+		await step_physics(1)
+		lowest = minf(lowest, player.global_position.y)
+	release_all()
+	return lowest
+
+
+func test_a_low_box_met_falling_is_not_hung_from_through_the_floor() -> void:
+	# The jump peaks well before the box: the body meets it falling, its top 0.5–1 m above the
+	# feet. The floor under the hang is 1 m below that top, less than min_reach: not a ledge.
+	var lowest := await _fall_at_a_box(1.0, 18)
+	assert_true(went_through(["Jumping", "Falling"]), "meets it falling: %s" % [states])
+	assert_false(states.has("CatchingLedge"), "not caught: %s" % [states])
+	assert_gt(lowest, -0.02, "never below the floor")
+	assert_bones_finite()
+	assert_no_engine_errors()
+
+
+func test_a_ledge_met_falling_the_same_way_is_caught() -> void:
+	# The control: the same run-up and jump at a 1.6 m wall is a catch from Falling.
+	var lowest := await _fall_at_a_box(1.6, 18)
+	assert_true(went_through(["Falling", "CatchingLedge"]), "caught falling: %s" % [states])
+	assert_almost_eq(player.global_position.y, 1.6, 0.02, "climbed up on it")
+	assert_gt(lowest, -0.02, "never below the floor")
+	assert_no_engine_errors()
