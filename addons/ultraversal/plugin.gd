@@ -1,8 +1,10 @@
 @tool
 extends EditorPlugin
 ## Registers Ultraversal in the editor: the [code]StateMachine[/code] autoload (when the plugin is
-## enabled), the replay timeline dock in the bottom panel, and the debugger plugin that streams
-## the running game's frames into it. [method _exit_tree] removes them in reverse order.
+## enabled), the replay timeline dock in the bottom panel, the debugger plugin that streams
+## the running game's frames into it, and the player maker: Project → Tools → "Ultraversal: Make
+## a player from this scene" and the "Make a player from this model" button of an
+## [UltraPlayerModel]'s inspector. [method _exit_tree] removes them in reverse order.
 
 const UltraReplayFrame := preload("res://addons/ultraversal/replay/ultra_replay_frame.gd")
 const AUTOLOAD_NAME := "StateMachine"
@@ -10,6 +12,8 @@ const AUTOLOAD_PATH := "res://addons/ultraversal/state_machine/state_machine.gd"
 const TimelineDock := preload("editor/timeline_dock.gd")
 const DebuggerPlugin := preload("editor/debugger_plugin.gd")
 const ReplayPreview := preload("editor/replay_preview.gd")
+const PlayerMakerMenu := preload("editor/player_maker_menu.gd")
+const PlayerMakerInspector := preload("editor/player_maker_inspector.gd")
 ## Project setting (Project Settings → Ultraversal → Replay): the model scene the 3D preview poses.
 const PREVIEW_MODEL_SETTING := "ultraversal/replay/preview_model"
 ## Its default: the parkour player's mannequin. The addon download carries it under
@@ -21,6 +25,8 @@ var _dock: EditorDock
 var _timeline: TimelineDock
 var _debugger: DebuggerPlugin
 var _preview: ReplayPreview
+var _maker: PlayerMakerMenu
+var _maker_inspector: PlayerMakerInspector
 
 
 func _enable_plugin() -> void:
@@ -55,9 +61,22 @@ func _enter_tree() -> void:
 	_timeline.frame_selected.connect(_show_preview)
 	_timeline.compare_frame_selected.connect(_show_ghost)
 	scene_changed.connect(func(_root: Node) -> void: _remove_preview())
+	_maker = PlayerMakerMenu.new()
+	EditorInterface.get_base_control().add_child(_maker)
+	add_tool_menu_item(PlayerMakerMenu.MENU_ITEM, _maker.make_from_edited_scene)
+	_maker_inspector = PlayerMakerInspector.new()
+	_maker_inspector.make_callback = _maker.make_from_model
+	add_inspector_plugin(_maker_inspector)
 
 
 func _exit_tree() -> void:
+	if _maker_inspector != null:
+		remove_inspector_plugin(_maker_inspector)
+		_maker_inspector = null
+	if _maker != null:
+		remove_tool_menu_item(PlayerMakerMenu.MENU_ITEM)
+		_maker.queue_free()
+		_maker = null
 	_remove_preview()
 	if _debugger != null:
 		remove_debugger_plugin(_debugger)
@@ -106,8 +125,8 @@ func _remove_preview() -> void:
 	_preview = null
 
 
-## Shows the preview model's and the settings file's Project Settings (saved only when
-## changed).
+## Shows the preview model's, the player maker template's and the settings file's Project
+## Settings (saved only when changed).
 func _register_settings() -> void:
 	if not ProjectSettings.has_setting(PREVIEW_MODEL_SETTING):
 		ProjectSettings.set_setting(PREVIEW_MODEL_SETTING, DEFAULT_PREVIEW_MODEL)
@@ -124,6 +143,23 @@ func _register_settings() -> void:
 		)
 	)
 	ProjectSettings.set_as_basic(PREVIEW_MODEL_SETTING, true)
+	# The player maker's template player.
+	var template_setting := PlayerMakerMenu.TEMPLATE_SETTING
+	if not ProjectSettings.has_setting(template_setting):
+		ProjectSettings.set_setting(template_setting, PlayerMakerMenu.DEFAULT_TEMPLATE)
+	ProjectSettings.set_initial_value(template_setting, PlayerMakerMenu.DEFAULT_TEMPLATE)
+	(
+		ProjectSettings
+		. add_property_info(
+			{
+				"name": template_setting,
+				"type": TYPE_STRING,
+				"hint": PROPERTY_HINT_FILE,
+				"hint_string": "*.tscn,*.scn",
+			}
+		)
+	)
+	ProjectSettings.set_as_basic(template_setting, true)
 	# The options menu's settings file (UltraSettings): a path, or empty for none.
 	var file_setting := UltraSettings.FILE_SETTING
 	if not ProjectSettings.has_setting(file_setting):

@@ -4,30 +4,10 @@ extends ProjectTest
 ## headless; a skeleton it cannot animate gets a clear refusal and no file.
 
 const UltraReplayBoneNames := preload("res://addons/ultraversal/replay/ultra_replay_bone_names.gd")
+const MadePlayer := preload("res://tests/framework/made_player.gd")
 const MANNEQUIN := "res://scenes/mannequin/mannequin.tscn"
 const TEMPLATE := "res://scenes/player/player.tscn"
 const FOLDER := "user://test_make_player"
-## The mannequin's bones under Mixamo's names, in bone order.
-const MIXAMO_NAMES: Array[String] = [
-	"mixamorig_Hips",
-	"mixamorig_Spine",
-	"mixamorig_Spine1",
-	"mixamorig_Spine2",
-	"mixamorig_Neck",
-	"mixamorig_Head",
-	"mixamorig_LeftArm",
-	"mixamorig_LeftForeArm",
-	"mixamorig_LeftHand",
-	"mixamorig_LeftUpLeg",
-	"mixamorig_LeftLeg",
-	"mixamorig_LeftFoot",
-	"mixamorig_RightArm",
-	"mixamorig_RightForeArm",
-	"mixamorig_RightHand",
-	"mixamorig_RightUpLeg",
-	"mixamorig_RightLeg",
-	"mixamorig_RightFoot",
-]
 
 var level: LevelBuilder
 
@@ -44,54 +24,12 @@ func after_each() -> void:
 	super()
 
 
-## Saves a copy of the mannequin's skeleton and meshes, bones renamed to Mixamo's (those in
-## [param dropped] renamed past recognition), as a plain scene (no animators, no model script):
-## what an imported character is.
+## Saves the mannequin as an imported character under Mixamo's names
+## ([method MadePlayer.save_mixamo_character]) in the test's folder.
 func _save_character(file: String, dropped: Array[String] = []) -> String:
-	var mannequin := (load(MANNEQUIN) as PackedScene).instantiate() as Node3D
-	var original := mannequin.get_node("Skeleton3D") as Skeleton3D
-	var character := Node3D.new()
-	character.name = "Runner"
-	var skeleton := Skeleton3D.new()
-	skeleton.name = "Skeleton3D"
-	character.add_child(skeleton)
-	for bone in original.get_bone_count():
-		var bone_name := MIXAMO_NAMES[bone]
-		skeleton.add_bone(bone_name + "_Stump" if bone_name in dropped else bone_name)
-		skeleton.set_bone_parent(bone, original.get_bone_parent(bone))
-		skeleton.set_bone_rest(bone, original.get_bone_rest(bone))
-	skeleton.reset_bone_poses()
-	for child in original.get_children():
-		var attachment := child as BoneAttachment3D
-		if attachment == null:
-			continue
-		var copy := BoneAttachment3D.new()
-		copy.name = attachment.name
-		skeleton.add_child(copy)
-		copy.bone_name = skeleton.get_bone_name(attachment.bone_idx)
-		for part in attachment.get_children():
-			var mesh := part as MeshInstance3D
-			if mesh != null:
-				var mesh_copy := MeshInstance3D.new()
-				mesh_copy.name = mesh.name
-				mesh_copy.mesh = mesh.mesh
-				mesh_copy.material_override = mesh.material_override
-				mesh_copy.transform = mesh.transform
-				copy.add_child(mesh_copy)
-	mannequin.free()
-	_own(character, character)
-	var packed := PackedScene.new()
-	assert_eq(packed.pack(character), OK)
-	character.free()
 	var path := FOLDER.path_join(file)
-	assert_eq(ResourceSaver.save(packed, path), OK)
+	assert_eq(MadePlayer.save_mixamo_character(path, dropped), OK)
 	return path
-
-
-func _own(node: Node, owner_node: Node) -> void:
-	for child in node.get_children():
-		child.owner = owner_node
-		_own(child, owner_node)
 
 
 func test_the_written_player_walks_forward_headless() -> void:
@@ -114,13 +52,8 @@ func test_the_written_player_walks_forward_headless() -> void:
 		assert_eq(Array(animator._get_configuration_warnings()), [], "%s" % animator.name)
 	var recorder := player.get_node("ReplayRecorder") as UltraReplayRecorder
 	assert_eq(recorder.skeleton, model.skeleton, "the replay records the new skeleton")
-	await step_physics(10)
-	var start := player.global_position
-	hold(&"move_forward")
-	await step_physics(120)
-	release(&"move_forward")
-	var moved := Vector2(player.global_position.x - start.x, player.global_position.z - start.z)
-	assert_gt(moved.length(), 1.0, "forward held for 2 s moves it")
+	var moved := await MadePlayer.walk_forward(self, player)
+	assert_gt(moved, 1.0, "forward held for 2 s moves it")
 	var foot := model.get_slot_global_transform(UltraModelAnimator.Slot.FOOT_L).origin
 	assert_lt(foot.y, 0.3, "the left foot is posed near the floor: %s" % foot)
 	assert_no_engine_errors()
