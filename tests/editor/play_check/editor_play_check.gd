@@ -8,12 +8,22 @@ extends SceneTree
 ## ([code]ultraversal:frame[/code] messages);
 ## [br]3. the live inspector edit: an undo-redo property change of the preset's damping function
 ## (a sub-resource of the [code].tres[/code], what the inspector does) reaches the running game.
-## [br]Then it undoes the edit, stops the game and quits: exit code 0 when all three held, 1
-## otherwise (each failure printed). Nothing is saved.
+## [br]Then it undoes the edit, stops the game and checks:
+## [br]4. the player maker is registered: Project → Tools holds "Ultraversal: Make a player from
+## this scene", and with the second character open it makes (the scene beside it exists, so it
+## asks to overwrite it, and is answered no);
+## [br]5. the inspector plugin is registered: the second character's player's model shows the
+## "Make a player from this model" button, and pressing it asks the same (answered no).
+## [br]It quits: exit code 0 when all held, 1 otherwise (each failure printed). Nothing is saved
+## (the second character's player file is checked unchanged).
 
 const PROBE_SCENE := "res://tests/editor/play_check/live_probe.tscn"
 const PRESET_PATH := "res://tutorials/02_drivers/sphere_height.tres"
 const TimelineDock := preload("res://addons/ultraversal/editor/timeline_dock.gd")
+const PlayerMakerMenu := preload("res://addons/ultraversal/editor/player_maker_menu.gd")
+const PlayerMakerInspector := preload("res://addons/ultraversal/editor/player_maker_inspector.gd")
+const CHARACTER_SCENE := "res://scenes/second_character/second_character.tscn"
+const CHARACTER_PLAYER := "res://scenes/second_character/second_character_player.tscn"
 ## The whole check's limit, and the limit of each wait in it.
 const TOTAL_LIMIT_MSEC := 150000
 const WAIT_LIMIT_MSEC := 60000
@@ -92,7 +102,120 @@ func _run() -> void:
 		await process_frame
 	host.remove_debugger_plugin(capture)
 	host.queue_free()
+	await _check_player_maker()
 	_finish()
+
+
+## The tool menu item and the model inspector's button are there and start the player maker on
+## the right scene: both find the second character's player file and ask before overwriting it.
+func _check_player_maker() -> void:
+	var maker := _find_maker(root)
+	if maker == null:
+		_failures.append("the plugin added no player maker to the editor")
+		return
+	var before := FileAccess.get_file_as_bytes(CHARACTER_PLAYER)
+	var menu := _tool_menu_with(PlayerMakerMenu.MENU_ITEM)
+	if menu == null:
+		_failures.append('Project → Tools has no "%s"' % PlayerMakerMenu.MENU_ITEM)
+	else:
+		EditorInterface.open_scene_from_path(CHARACTER_SCENE)
+		await _frames(10)
+		var index := _item_index(menu, PlayerMakerMenu.MENU_ITEM)
+		# What clicking it does: the editor's tool menu acts on the item's index.
+		menu.index_pressed.emit(index)
+		await _frames(5)
+		if maker.is_asking_to_overwrite():
+			_log(
+				(
+					"Project → Tools → %s asks to overwrite %s"
+					% [menu.get_item_text(index), CHARACTER_PLAYER]
+				)
+			)
+		else:
+			_failures.append(
+				(
+					"the tool menu item did not ask to overwrite %s (report: %s)"
+					% [CHARACTER_PLAYER, maker.last_report]
+				)
+			)
+		maker.answer_overwrite(false)
+	EditorInterface.open_scene_from_path(CHARACTER_PLAYER)
+	await _frames(10)
+	var models := EditorInterface.get_edited_scene_root().find_children(
+		"*", "UltraPlayerModel", true, false
+	)
+	if models.is_empty():
+		_failures.append("%s has no UltraPlayerModel" % CHARACTER_PLAYER)
+	else:
+		EditorInterface.edit_node(models[0])
+		var shown := await _wait_until(
+			func() -> bool:
+				return (
+					_button_with(EditorInterface.get_inspector(), PlayerMakerInspector.BUTTON_TEXT)
+					!= null
+				)
+		)
+		var button := _button_with(
+			EditorInterface.get_inspector(), PlayerMakerInspector.BUTTON_TEXT
+		)
+		if not shown:
+			_failures.append(
+				'the model\'s inspector has no "%s" button' % PlayerMakerInspector.BUTTON_TEXT
+			)
+		else:
+			button.pressed.emit()
+			await _frames(5)
+			if maker.is_asking_to_overwrite():
+				_log(
+					(
+						'the model\'s "%s" button asks to overwrite %s'
+						% [button.text, CHARACTER_PLAYER]
+					)
+				)
+			else:
+				_failures.append(
+					(
+						"the inspector button did not ask to overwrite %s (report: %s)"
+						% [CHARACTER_PLAYER, maker.last_report]
+					)
+				)
+			maker.answer_overwrite(false)
+	if FileAccess.get_file_as_bytes(CHARACTER_PLAYER) != before:
+		_failures.append("%s changed" % CHARACTER_PLAYER)
+
+
+func _find_maker(node: Node) -> PlayerMakerMenu:
+	for found in node.find_children("*", "Node", true, false):
+		if found is PlayerMakerMenu:
+			return found as PlayerMakerMenu
+	return null
+
+
+## The editor's popup menu (Project → Tools) holding an item [param text], or null.
+func _tool_menu_with(text: String) -> PopupMenu:
+	for found in root.find_children("*", "PopupMenu", true, false):
+		if _item_index(found as PopupMenu, text) >= 0:
+			return found as PopupMenu
+	return null
+
+
+func _item_index(menu: PopupMenu, text: String) -> int:
+	for i in menu.item_count:
+		if menu.get_item_text(i) == text:
+			return i
+	return -1
+
+
+func _button_with(node: Node, text: String) -> Button:
+	for found in node.find_children("*", "Button", true, false):
+		if (found as Button).text == text:
+			return found as Button
+	return null
+
+
+func _frames(count: int) -> void:
+	for i in count:
+		await process_frame
 
 
 ## Edits the preset's damping function as the inspector does and waits for the game to report it.
