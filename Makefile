@@ -143,13 +143,15 @@ soak: setup
 		exit $${PIPESTATUS[0]}
 
 # A picture of the editor with the replay dock open: EDITOR_SHOT=<png or jpg> REPLAY=<file>
-# [COMPARE=<second replay>] [SCENE=res://…] [FRAME=n].
+# [COMPARE=<second replay>] [SCENE=res://…] [FRAME=n] [MAKE_PLAYER=1: the player maker's report
+# on SCENE] [INSPECT=1: SCENE's player model in the inspector].
 EDITOR_SHOT ?= out/editor_dock.png
 # The tool is tools/editor_shot.gd (not shipped): the editor runs inside its SceneTree.
 editor-shot: setup
 	ULTRAVERSAL_EDITOR_SHOT=$(abspath $(EDITOR_SHOT)) ULTRAVERSAL_EDITOR_SHOT_REPLAY=$(abspath $(REPLAY)) \
 	ULTRAVERSAL_EDITOR_SHOT_SCENE=$(SCENE) ULTRAVERSAL_EDITOR_SHOT_FRAME=$(FRAME) \
 	ULTRAVERSAL_EDITOR_SHOT_COMPARE=$(if $(COMPARE),$(abspath $(COMPARE))) \
+	ULTRAVERSAL_EDITOR_SHOT_MAKE_PLAYER=$(MAKE_PLAYER) ULTRAVERSAL_EDITOR_SHOT_INSPECT=$(INSPECT) \
 		$(GODOT_SH) --gfx --path . --editor --rendering-driver opengl3 --script res://tools/editor_shot.gd \
 		2>&1 | grep -E 'ultraversal|ERROR' | grep -v 'at exit' || true
 

@@ -9,15 +9,23 @@ extends SceneTree
 ## [code]_SCENE[/code]=<res path>, [code]_REPLAY[/code]=<file>, [code]_COMPARE[/code]=<a second
 ## replay, compared with the first>, [code]_FRAME[/code]=<index>. With a frame, the 3D viewport
 ## is focused on the frame's pose (the preview selected, then the editor's Focus Selection).
+## [code]_MAKE_PLAYER[/code]=1 clicks Project → Tools → "Ultraversal: Make a player from this
+## scene" on the opened scene (answering yes when it asks to overwrite, and putting the old file
+## back after the picture) and photographs its report; [code]_INSPECT[/code]=1 shows the opened
+## scene's [UltraPlayerModel] in the inspector (its "Make a player from this model" button).
 ## A [code].jpg[/code] picture is at most [constant JPG_WIDTH] pixels wide.
 
 const TimelineDock := preload("res://addons/ultraversal/editor/timeline_dock.gd")
+const PlayerMakerMenu := preload("res://addons/ultraversal/editor/player_maker_menu.gd")
 ## Frames to let the editor load and restore its last session before the shot starts.
 const SETTLE_FRAMES := 90
 ## Width of a JPEG picture, in pixels (height keeps the aspect).
 const JPG_WIDTH := 1280
 ## JPEG quality.
 const JPG_QUALITY := 0.8
+
+# The player maker whose dialogs were moved into the editor's window (null: none were).
+var _maker_node: Node
 
 
 func _initialize() -> void:
@@ -62,8 +70,15 @@ func _take_editor_shot(path: String) -> void:
 	if frame.is_valid_int():
 		timeline.select_frame(frame.to_int())
 		await _focus_preview()
+	if OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_INSPECT") == "1":
+		_inspect_model()
+	var restore := {}
+	if OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_MAKE_PLAYER") == "1":
+		restore = await _make_player()
 	for i in 30:
 		await process_frame
+	# The editor draws only when something changed (low processor mode).
+	EditorInterface.get_base_control().queue_redraw()
 	await RenderingServer.frame_post_draw
 	var image := EditorInterface.get_base_control().get_viewport().get_texture().get_image()
 	var error := OK
@@ -75,7 +90,77 @@ func _take_editor_shot(path: String) -> void:
 	else:
 		error = image.save_png(path)
 	print("[ultraversal] editor shot %s: %s" % [path, error_string(error)])
+	for overwritten: String in restore:
+		var file := FileAccess.open(overwritten, FileAccess.WRITE)
+		file.store_buffer(restore[overwritten] as PackedByteArray)
+		file.close()
+		print("[ultraversal] editor shot: %s put back" % overwritten)
+	if root.gui_embed_subwindows:
+		await _unembed_maker()
 	quit()
+
+
+## Clicks the player maker's tool menu item on the edited scene (yes to overwriting); returns
+## the overwritten file's path → its old bytes, to put back after the picture.
+func _make_player() -> Dictionary:
+	var maker: PlayerMakerMenu = null
+	for found in root.find_children("*", "Node", true, false):
+		if found is PlayerMakerMenu:
+			maker = found as PlayerMakerMenu
+	var item := Vector2i(-1, -1)
+	var menus := root.find_children("*", "PopupMenu", true, false)
+	for m in menus.size():
+		for i in (menus[m] as PopupMenu).item_count:
+			if (menus[m] as PopupMenu).get_item_text(i) == PlayerMakerMenu.MENU_ITEM:
+				item = Vector2i(m, i)
+	if maker == null or item.x < 0:
+		printerr("[ultraversal] editor shot: no player maker menu item")
+		return {}
+	# The editor opens dialogs as windows of their own, which a picture of the editor's window
+	# does not show: the maker's dialogs go into the editor's window instead (drawn with their
+	# title bars, as in single-window mode).
+	_maker_node = maker
+	root.gui_embed_subwindows = true
+	var parent := maker.get_parent()
+	parent.remove_child(maker)
+	parent.add_child(maker)
+	(menus[item.x] as PopupMenu).index_pressed.emit(item.y)
+	for i in 5:
+		await process_frame
+	var restore := {}
+	if maker.is_asking_to_overwrite():
+		var root_node := EditorInterface.get_edited_scene_root()
+		var output := PlayerMakerMenu.output_path_for(root_node.scene_file_path)
+		restore[output] = FileAccess.get_file_as_bytes(output)
+		maker.answer_overwrite(true)
+	print("[ultraversal] editor shot: player maker: ", maker.last_report.get_slice("\n", 0))
+	return restore
+
+
+## Puts the editor's window and the maker's dialogs back as they were before quitting: the
+## dialogs closed and out of the window's embedded ones, then native windows again.
+func _unembed_maker() -> void:
+	if _maker_node == null:
+		return
+	for window in _maker_node.find_children("*", "Window", true, false):
+		(window as Window).hide()
+	await process_frame
+	var parent := _maker_node.get_parent()
+	parent.remove_child(_maker_node)
+	root.gui_embed_subwindows = false
+	parent.add_child(_maker_node)
+	for i in 10:
+		await process_frame
+
+
+## Shows the edited scene's first [UltraPlayerModel] in the inspector.
+func _inspect_model() -> void:
+	var root_node := EditorInterface.get_edited_scene_root()
+	if root_node == null:
+		return
+	var models := root_node.find_children("*", "UltraPlayerModel", true, false)
+	if not models.is_empty():
+		EditorInterface.edit_node(models[0])
 
 
 ## Selects the replay preview's model in the edited scene and asks the 3D viewport to focus on

@@ -75,7 +75,8 @@ func _init() -> void:
 	_report_text = RichTextLabel.new()
 	_report_text.bbcode_enabled = true
 	_report_text.selection_enabled = true
-	_report_text.custom_minimum_size = Vector2(640, 400)
+	_report_text.fit_content = true
+	_report_text.custom_minimum_size = Vector2(640, 0)
 	_report.add_child(_report_text)
 	_open_button = _report.add_button("Open the Player", true, ACTION_OPEN)
 	_report.add_button("Choose a File…", false, ACTION_CHOOSE)
@@ -172,7 +173,8 @@ func _show_report(made: UltraPlayerMaker.Result, source_path: String) -> void:
 	_report.title = "Ultraversal: %s" % ("Player Made" if made.error.is_empty() else "No Player")
 	_report_text.text = _bbcode(lines)
 	_open_button.visible = not made.path.is_empty()
-	_report.popup_centered()
+	_report.reset_size()
+	_report.popup_centered_clamped(Vector2i(680, 0), 0.85)
 
 
 func _on_overwrite_confirmed() -> void:
