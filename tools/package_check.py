@@ -6,7 +6,8 @@ For each zip in out/package/ (the version of addons/ultraversal/plugin.cfg):
            (the zip's one top folder stripped; nothing of the user's may be overwritten), imported,
            the plugin enabled through the editor (tools/package_check/enabler), the editor opened
            again, then a level of the user's own (a floor and the ready player, W held 2 s; F3, F4,
-           F5) played headless (tools/package_check/user_level.gd): the player moves >= 1 m
+           F5) played headless (tools/package_check/user_level.gd): the player moves >= 1 m;
+           the plugin's player maker makes a player from a skeleton of the user's and it walks
   project  unpacked into an empty folder, imported, opened in the editor, its main scene run for
            300 frames
   archive  the addon zip holds what `git archive` of its tree gives (the asset-library branch's

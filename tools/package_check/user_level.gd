@@ -6,7 +6,11 @@ extends SceneTree
 ## it as a scene, plays it, holds W (a physical key event, through the player's default
 ## bindings) for 2 s and measures how far the player walked; pushes the gamepad's sticks (walk,
 ## look); then presses F3, F4 and F5 and checks the overlay, the live cast drawing and the
-## replay answered, and that Esc opens the options menu (the game paused) and closes it.
+## replay answered, and that Esc opens the options menu (the game paused) and closes it. Then
+## the plugin's player maker (what Project → Tools → "Ultraversal: Make a player from this scene"
+## runs) makes a player from a character of the user's own — a bare skeleton of Godot's humanoid
+## profile, saved as a scene — with its default template, the addon's ready player, and that
+## player walks too.
 ## Prints [code]PACKAGE_CHECK …[/code] lines; exit code 1 when anything failed.
 ## [br]tools/package_check.py copies it to the checked project's root.
 
@@ -14,6 +18,10 @@ extends SceneTree
 const PLAYER := "res://addons/ultraversal/parkour/scenes/player/player.tscn"
 ## The user's level, saved like one made in the editor.
 const LEVEL := "res://my_level.tscn"
+## The plugin's player maker (the tool menu item's work).
+const MAKER := "res://addons/ultraversal/editor/player_maker_menu.gd"
+## The user's character, saved as a scene.
+const CHARACTER := "res://my_character.tscn"
 ## How far forward held for 2 s must carry the player, metres.
 const MIN_DISTANCE := 1.0
 
@@ -46,12 +54,16 @@ func _run() -> void:
 	await _check_debug_keys(player)
 	await _check_options_menu(player)
 	_check_preview_model()
+	level.queue_free()
+	await _physics_frames(2)
+	await _check_player_maker()
 	print("PACKAGE_CHECK %s" % ("passed" if _failures == 0 else "%d failed" % _failures))
 	quit(0 if _failures == 0 else 1)
 
 
-## A level as a user builds it: a root, a floor on the default physics layer, a light, the player.
-func _packed_level() -> PackedScene:
+## A level as a user builds it: a root, a floor on the default physics layer, a light, the player
+## ([param player_path]'s scene).
+func _packed_level(player_path: String = PLAYER) -> PackedScene:
 	var level := Node3D.new()
 	level.name = "MyLevel"
 	var floor_body := StaticBody3D.new()
@@ -65,7 +77,7 @@ func _packed_level() -> PackedScene:
 	floor_body.add_child(shape)
 	var light := DirectionalLight3D.new()
 	level.add_child(light)
-	var player := (load(PLAYER) as PackedScene).instantiate() as Node3D
+	var player := (load(player_path) as PackedScene).instantiate() as Node3D
 	player.name = "Player"
 	level.add_child(player)
 	for node: Node in [floor_body, shape, light, player]:
@@ -85,6 +97,65 @@ func _check_preview_model() -> void:
 	_expect(model is UltraPlayerModel, "the Replay dock's default preview model %s loads" % path)
 	if model != null:
 		model.free()
+
+
+## The player maker, with its default template (the addon's ready player), makes a player from
+## a skeleton of the user's own and writes it beside it; that player walks with W held.
+func _check_player_maker() -> void:
+	var maker_script := load(MAKER) as GDScript
+	var template := str(maker_script.call("template_path"))
+	_expect(template == PLAYER, "the player maker's template is the addon's player (%s)" % template)
+	var error := ResourceSaver.save(_packed_character(), CHARACTER)
+	if error != OK:
+		_fail("saving %s: %s" % [CHARACTER, error_string(error)])
+		return
+	var maker := maker_script.new() as Node
+	root.add_child(maker)
+	maker.call("make_from_path", CHARACTER)
+	var report := str(maker.get("last_report"))
+	maker.free()
+	print("PACKAGE_CHECK player maker: %s" % report.get_slice("\n", 0))
+	var written := "res://my_character_player.tscn"
+	_expect(report.begins_with("Written: " + written), "the player maker wrote %s" % written)
+	if not ResourceLoader.exists(written):
+		return
+	var level := _packed_level(written).instantiate() as Node3D
+	root.add_child(level)
+	var player := level.get_node("Player") as CharacterBody3D
+	await _physics_frames(30)
+	var start := player.global_position
+	_key(KEY_W, true)
+	await _physics_frames(120)
+	_key(KEY_W, false)
+	var moved := Vector2(player.global_position.x - start.x, player.global_position.z - start.z)
+	print("PACKAGE_CHECK the made player moved %.2f m in 2 s with W held" % moved.length())
+	_expect(moved.length() >= MIN_DISTANCE, "the player made from the user's character walks")
+	level.queue_free()
+	await _physics_frames(2)
+
+
+## A character as one arrives: a root and a skeleton of Godot's humanoid profile's reference
+## poses (what a model retargeted at import has), no animators.
+func _packed_character() -> PackedScene:
+	var character := Node3D.new()
+	character.name = "MyCharacter"
+	var skeleton := Skeleton3D.new()
+	skeleton.name = "Skeleton3D"
+	var profile := SkeletonProfileHumanoid.new()
+	for bone in profile.bone_size:
+		skeleton.add_bone(profile.get_bone_name(bone))
+	for bone in profile.bone_size:
+		var parent := profile.get_bone_parent(bone)
+		if parent != &"":
+			skeleton.set_bone_parent(bone, skeleton.find_bone(parent))
+		skeleton.set_bone_rest(bone, profile.get_reference_pose(bone))
+	skeleton.reset_bone_poses()
+	character.add_child(skeleton)
+	skeleton.owner = character
+	var packed := PackedScene.new()
+	packed.pack(character)
+	character.free()
+	return packed
 
 
 ## The left stick walks the player too, the right stick turns its look.
