@@ -116,6 +116,12 @@ func _make_player() -> Dictionary:
 	if maker == null or item.x < 0:
 		printerr("[ultraversal] editor shot: no player maker menu item")
 		return {}
+	var edited := EditorInterface.get_edited_scene_root()
+	var scene := OS.get_environment("ULTRAVERSAL_EDITOR_SHOT_SCENE")
+	if edited == null or edited.scene_file_path != scene:
+		# The editor does not switch to a scene its last session left open in another tab.
+		printerr("[ultraversal] editor shot: %s is not the edited scene (close its tab)" % scene)
+		return {}
 	# The editor opens dialogs as windows of their own, which a picture of the editor's window
 	# does not show: the maker's dialogs go into the editor's window instead (drawn with their
 	# title bars, as in single-window mode).

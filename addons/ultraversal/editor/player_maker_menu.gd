@@ -56,11 +56,13 @@ class Source:
 	## Why there is none, as a sentence for the dialog ("" when [member path] is set).
 	var error := ""
 
+	## A source at [param scene_path].
 	static func found(scene_path: String) -> Source:
 		var source := Source.new()
 		source.path = scene_path
 		return source
 
+	## No source, for [param reason].
 	static func refused(reason: String) -> Source:
 		var source := Source.new()
 		source.error = reason

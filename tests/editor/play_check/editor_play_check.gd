@@ -114,12 +114,19 @@ func _check_player_maker() -> void:
 		_failures.append("the plugin added no player maker to the editor")
 		return
 	var before := FileAccess.get_file_as_bytes(CHARACTER_PLAYER)
+	# The editor does not switch to a scene it already has open (its last session's tabs may hold
+	# these): every scene is closed first (nothing of them was changed), so each opens anew.
+	for i in 20:
+		if EditorInterface.get_open_scenes().is_empty():
+			break
+		EditorInterface.close_scene()
+		await _frames(2)
 	var menu := _tool_menu_with(PlayerMakerMenu.MENU_ITEM)
 	if menu == null:
 		_failures.append('Project → Tools has no "%s"' % PlayerMakerMenu.MENU_ITEM)
 	else:
-		EditorInterface.open_scene_from_path(CHARACTER_SCENE)
-		await _frames(10)
+		if not await _open(CHARACTER_SCENE):
+			return
 		var index := _item_index(menu, PlayerMakerMenu.MENU_ITEM)
 		# What clicking it does: the editor's tool menu acts on the item's index.
 		menu.index_pressed.emit(index)
@@ -139,8 +146,8 @@ func _check_player_maker() -> void:
 				)
 			)
 		maker.answer_overwrite(false)
-	EditorInterface.open_scene_from_path(CHARACTER_PLAYER)
-	await _frames(10)
+	if not await _open(CHARACTER_PLAYER):
+		return
 	var models := EditorInterface.get_edited_scene_root().find_children(
 		"*", "UltraPlayerModel", true, false
 	)
@@ -182,6 +189,32 @@ func _check_player_maker() -> void:
 			maker.answer_overwrite(false)
 	if FileAccess.get_file_as_bytes(CHARACTER_PLAYER) != before:
 		_failures.append("%s changed" % CHARACTER_PLAYER)
+
+
+## Opens [param path] in the editor and waits until it is the edited scene (false after the
+## wait's limit, with the failure recorded).
+func _open(path: String) -> bool:
+	EditorInterface.open_scene_from_path(path)
+	var opened := await _wait_until(
+		func() -> bool:
+			var edited := EditorInterface.get_edited_scene_root()
+			return edited != null and edited.scene_file_path == path
+	)
+	if not opened:
+		var edited := EditorInterface.get_edited_scene_root()
+		_failures.append(
+			(
+				"the editor did not open %s (edited: %s; open: %s)"
+				% [
+					path,
+					edited.scene_file_path if edited != null else "none",
+					EditorInterface.get_open_scenes()
+				]
+			)
+		)
+	else:
+		await _frames(5)
+	return opened
 
 
 func _find_maker(node: Node) -> PlayerMakerMenu:
