@@ -91,6 +91,27 @@ func test_a_scene_without_a_skeleton_is_refused() -> void:
 	)
 
 
+func test_a_scene_whose_root_is_not_3d_is_refused_and_freed() -> void:
+	var root := Node.new()
+	var skeleton := Skeleton3D.new()
+	root.add_child(skeleton)
+	skeleton.owner = root
+	var packed := PackedScene.new()
+	packed.pack(root)
+	root.free()
+	var path := FOLDER.path_join("flat_root.tscn")
+	ResourceSaver.save(packed, path)
+	var orphans := Performance.get_monitor(Performance.OBJECT_ORPHAN_NODE_COUNT)
+	var made := UltraPlayerMaker.make(path, TEMPLATE)
+	assert_string_contains(made.error, "its root is not a Node3D")
+	assert_eq(made.path, "", "nothing written")
+	assert_eq(
+		Performance.get_monitor(Performance.OBJECT_ORPHAN_NODE_COUNT),
+		orphans,
+		"the instance made to look is freed"
+	)
+
+
 func test_a_scene_that_already_has_animators_is_refused() -> void:
 	var made := UltraPlayerMaker.make(MANNEQUIN, TEMPLATE, FOLDER.path_join("twice.tscn"))
 	assert_string_contains(made.error, "already has animators")

@@ -60,8 +60,11 @@ static func make(source_path: String, template_path: String, output_path: String
 	if template == null:
 		result.error = "the template %s is not a scene" % template_path
 		return result
-	var character := source.instantiate() as Node3D
+	var instance := source.instantiate()
+	var character := instance as Node3D
 	if character == null:
+		if instance != null:
+			instance.free()
 		result.error = "%s: its root is not a Node3D" % source_path
 		return result
 	var skeleton := _first_skeleton(character)
