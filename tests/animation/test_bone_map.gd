@@ -3,26 +3,7 @@ extends AnimTest
 ## on UltraPlayerModel maps Godot's humanoid names to them, and the pose is the mannequin's.
 
 ## The mannequin's bones named as Mixamo names them, in bone order.
-const MIXAMO_NAMES: Array[String] = [
-	"mixamorig_Hips",
-	"mixamorig_Spine",
-	"mixamorig_Spine1",
-	"mixamorig_Spine2",
-	"mixamorig_Neck",
-	"mixamorig_Head",
-	"mixamorig_LeftArm",
-	"mixamorig_LeftForeArm",
-	"mixamorig_LeftHand",
-	"mixamorig_LeftUpLeg",
-	"mixamorig_LeftLeg",
-	"mixamorig_LeftFoot",
-	"mixamorig_RightArm",
-	"mixamorig_RightForeArm",
-	"mixamorig_RightHand",
-	"mixamorig_RightUpLeg",
-	"mixamorig_RightLeg",
-	"mixamorig_RightFoot",
-]
+const MIXAMO_NAMES := preload("res://tests/framework/made_player.gd").MIXAMO_NAMES
 const MM := 0.001
 
 var plain: UltraPlayerModel

@@ -65,16 +65,7 @@ func test_the_scene_is_a_rig_of_godots_humanoid_convention_in_centimetres() -> v
 	var upper := skeleton.get_bone_global_rest(skeleton.find_bone(&"LeftUpperArm")).basis
 	var lower := skeleton.get_bone_global_rest(skeleton.find_bone(&"LeftLowerArm")).basis
 	assert_lt(absf(upper.x.normalized().dot(lower.x.normalized())), 0.01, "frames differ")
-	var rig := UltraRigProportions.measure(
-		skeleton,
-		&"Head",
-		&"LeftUpperLeg",
-		&"LeftLowerLeg",
-		&"LeftFoot",
-		&"LeftUpperArm",
-		&"LeftLowerArm",
-		&"LeftHand"
-	)
+	var rig := UltraRigProportions.of_profile(skeleton)
 	assert_eq(Array(rig.missing), [])
 	assert_almost_eq(rig.units_per_metre, 100.0, 1e-3, "centimetres")
 	assert_between(rig.height, 1.75, 1.85, "about 1.8 m")

@@ -238,16 +238,7 @@ func test_the_drawn_proportions_are_the_rig_measures() -> void:
 		var rig := (
 			UltraRigProportions.of_model(model)
 			if model != null
-			else UltraRigProportions.measure(
-				skeleton,
-				&"Head",
-				&"LeftUpperLeg",
-				&"LeftLowerLeg",
-				&"LeftFoot",
-				&"LeftUpperArm",
-				&"LeftLowerArm",
-				&"LeftHand"
-			)
+			else UltraRigProportions.of_profile(skeleton)
 		)
 		assert_eq(rig.missing, PackedStringArray(), "%s: every bone measured" % figure_name)
 		var ground: float = measured["floor"]

@@ -566,16 +566,7 @@ func _build_proportions_station() -> void:
 		add_child(scaled)
 		scaled.add_child(character)
 		var skeleton := character.find_children("*", "Skeleton3D", true, false)[0] as Skeleton3D
-		var rig := UltraRigProportions.measure(
-			skeleton,
-			&"Head",
-			&"LeftUpperLeg",
-			&"LeftLowerLeg",
-			&"LeftFoot",
-			&"LeftUpperArm",
-			&"LeftLowerArm",
-			&"LeftHand"
-		)
+		var rig := UltraRigProportions.of_profile(skeleton)
 		_add_measures(String(scaled.name).trim_prefix("Measured_"), skeleton, rig)
 
 

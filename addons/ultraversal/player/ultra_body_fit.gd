@@ -240,16 +240,7 @@ func describe() -> PackedStringArray:
 	var lines := PackedStringArray()
 	var rig := proportions
 	if rig != null:
-		var measures := [
-			rig.height,
-			rig.eye_height,
-			rig.leg_length,
-			rig.arm_length,
-			rig.ankle_height,
-			rig.hip_height,
-			rig.shoulder_height
-		]
-		lines.append(RIG_LINE % measures)
+		lines.append(RIG_LINE % Array(rig.values()))
 	if not is_valid():
 		lines.append("body fit: none (%s)" % error)
 		return lines
@@ -284,16 +275,7 @@ func _compute() -> void:
 	if not rig.missing.is_empty():
 		error = "the rig lacks %s" % ", ".join(rig.missing)
 		return
-	var measures := [
-		rig.height,
-		rig.eye_height,
-		rig.leg_length,
-		rig.arm_length,
-		rig.ankle_height,
-		rig.hip_height,
-		rig.shoulder_height
-	]
-	for measure: float in measures:
+	for measure: float in rig.values():
 		if not is_finite(measure):
 			error = "a measure is not a number"
 			return

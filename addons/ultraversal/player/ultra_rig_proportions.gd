@@ -104,6 +104,33 @@ static func measure(
 	return rig
 
 
+## Measures [param skeleton] by the bone names of Godot's humanoid profile
+## ([SkeletonProfileHumanoid]: [code]Head[/code], [code]LeftUpperLeg[/code] …
+## [code]LeftHand[/code]), as a rig imported with a retargeting [BoneMap] has them.
+static func of_profile(
+	skeleton: Skeleton3D, eye_offset: Vector3 = Vector3(0.0, 0.1, -0.09)
+) -> UltraRigProportions:
+	return measure(
+		skeleton,
+		&"Head",
+		&"LeftUpperLeg",
+		&"LeftLowerLeg",
+		&"LeftFoot",
+		&"LeftUpperArm",
+		&"LeftLowerArm",
+		&"LeftHand",
+		eye_offset
+	)
+
+
+## The seven measures in metres, in this order: height, eye height, leg length, arm length,
+## ankle height, hip height, shoulder height.
+func values() -> PackedFloat64Array:
+	return PackedFloat64Array(
+		[height, eye_height, leg_length, arm_length, ankle_height, hip_height, shoulder_height]
+	)
+
+
 ## Measures the rig of [param model] with the bone names of its animators (head, left leg,
 ## left arm; through their [BoneMap] where they have one) and its head animator's eye offset.
 static func of_model(model: UltraPlayerModel) -> UltraRigProportions:
