@@ -4,7 +4,9 @@ class_name ParkourDrop
 extends UltraAbility
 ## Lets go of the ledge [3.3] (design: docs/DESIGN.md, "Ledges and walls"): while Hanging,
 ## Clinging or HangingRecovering, crouch — or back with jump, pushed a little away from the wall
-## — → Falling. The ledge's no-catch window starts ([method ParkourLedgeData.release]), so
+## — → Falling. With [member ParkourReceiveInput.toggle_crouch] it takes a new press of crouch
+## (a crouch switched on before the catch does not let go), and the press does not switch
+## crouching. The ledge's no-catch window starts ([method ParkourLedgeData.release]), so
 ## the same ledge is not caught again at once.
 
 const AbilityWarnings := preload("ability_warnings.gd")
@@ -40,8 +42,11 @@ func _component_physics_process(_delta: float) -> void:
 	if player == null or input == null:
 		return
 	var push := input.jump_pressed and player.movement.y <= -min_back_input
-	if not (input.crouch_held or push):
+	var crouch := input.crouch_requested()
+	if not (crouch or push):
 		return
+	if crouch:
+		input.take_crouch_press()
 	player.velocity = Vector3.ZERO
 	if ledge_data != null:
 		if push:

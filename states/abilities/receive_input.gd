@@ -24,6 +24,8 @@ var jump_pressed := false
 var jump_held := false
 ## Crouch is held (or, with [member toggle_crouch], switched on).
 var crouch_held := false
+## Crouch was pressed this frame (with [member toggle_crouch]: the press that switched it).
+var crouch_pressed := false
 ## Run is held (or, with [member toggle_run], switched on).
 var run_held := false
 
@@ -45,10 +47,11 @@ func _component_physics_process(_delta: float) -> void:
 	)
 	jump_pressed = Input.is_action_just_pressed(UltraInputActions.JUMP)
 	jump_held = Input.is_action_pressed(UltraInputActions.JUMP)
+	crouch_pressed = Input.is_action_just_pressed(UltraInputActions.CROUCH)
 	crouch_held = button_state(
 		crouch_held,
 		Input.is_action_pressed(UltraInputActions.CROUCH),
-		Input.is_action_just_pressed(UltraInputActions.CROUCH),
+		crouch_pressed,
 		toggle_crouch
 	)
 	run_held = button_state(
@@ -59,6 +62,20 @@ func _component_physics_process(_delta: float) -> void:
 	)
 	if toggle_run and player.movement == Vector2.ZERO:
 		run_held = false
+
+
+## Whether crouch asks for something this frame: held, or with [member toggle_crouch] a new
+## press (a crouch switched on earlier asks nothing of a state entered since).
+func crouch_requested() -> bool:
+	return crouch_pressed if toggle_crouch else crouch_held
+
+
+## Takes this frame's crouch press for another use than crouching (letting go of a ledge): with
+## [member toggle_crouch] the switch goes back to where it was before the press.
+func take_crouch_press() -> void:
+	if toggle_crouch and crouch_pressed:
+		crouch_held = not crouch_held
+	crouch_pressed = false
 
 
 ## A hold-or-toggle button's state this frame: held ([param toggle] off) follows
@@ -73,6 +90,7 @@ func _disabled() -> void:
 	jump_pressed = false
 	jump_held = false
 	crouch_held = false
+	crouch_pressed = false
 	run_held = false
 	var player := entity as UltraPlayer
 	if player != null:

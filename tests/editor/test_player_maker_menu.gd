@@ -81,7 +81,7 @@ func test_the_second_character_makes_a_player_that_walks() -> void:
 	# The second character: about 1.8 m, centimetres under a node scaled 0.01, facing +Z.
 	var height := (lines[measured + 1] as String).strip_edges().get_slice(" ", 0).to_float()
 	assert_almost_eq(height, 1.8, 0.05, "%s" % lines[measured + 1])
-	assert_string_contains(lines[measured + 2], "faces +Z; a skeleton in centimetres")
+	assert_string_contains(str(lines[measured + 2]), "faces +Z; a skeleton in centimetres")
 	assert_string_contains(_dialog_text(), "Written: %s" % output, "the dialog shows the report")
 	var player := (load(output) as PackedScene).instantiate() as ParkourPlayer
 	assert_not_null(player, "the written scene is a player")
@@ -146,7 +146,7 @@ func test_no_scene_and_an_unsaved_scene_are_refused() -> void:
 	menu.start(none)
 	assert_true(menu.report_dialog().visible)
 	assert_eq(_lines()[0], "Nothing was written:")
-	assert_string_contains(_lines()[1], "No scene is open.")
+	assert_string_contains(str(_lines()[1]), "No scene is open.")
 	assert_eq(menu.last_result.path, "")
 	assert_false(menu.offers_to_open())
 
@@ -160,7 +160,7 @@ func test_missing_bones_are_listed_and_nothing_written() -> void:
 	assert_false(FileAccess.file_exists(output), "nothing written")
 	var lines := _lines()
 	assert_eq(lines[0], "Nothing was written:")
-	assert_string_contains(lines[1], "missing: LeftHand, RightHand.")
+	assert_string_contains(str(lines[1]), "missing: LeftHand, RightHand.")
 	assert_has(lines, "Guessed (Mixamo names; the model maps them with a BoneMap):")
 	assert_has(lines, "  LeftLowerArm ← mixamorig_LeftForeArm")
 	assert_has(lines, "  required, missing: LeftHand, RightHand")

@@ -81,7 +81,9 @@ func after_each() -> void:
 	_clock = null
 	for node in _added_nodes:
 		if is_instance_valid(node):
-			node.get_parent().remove_child(node)
+			# A test may have taken it out itself (and queued its free, not yet done).
+			if node.get_parent() != null:
+				node.get_parent().remove_child(node)
 			node.free()
 	_added_nodes.clear()
 	if _errors != null:

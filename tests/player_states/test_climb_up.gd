@@ -131,6 +131,30 @@ func test_crouch_drops_to_falling_and_the_ledge_is_not_caught_again_at_once() ->
 	assert_no_engine_errors()
 
 
+func test_with_toggle_crouch_a_crouch_switched_on_before_the_catch_does_not_let_go() -> void:
+	level.add_floor()
+	add_wall(3.0)
+	level.add_box(Vector3(2, 1, 1.4), Vector3(0, 0.5, FACE_Z + 0.7))
+	await spawn(Vector3(0, 1, 0))
+	var input := player.get_node("Abilities/ReceiveInput") as ParkourReceiveInput
+	input.toggle_crouch = true
+	hold(&"move_forward")
+	await tap(&"jump")
+	await tap(&"crouch")
+	assert_true(input.crouch_held, "crouch switched on in the air")
+	var caught := await step_until(on_ledge, 90)
+	release_all()
+	assert_true(caught, "catches: %s" % [states])
+	await step_physics(30)
+	assert_true(on_ledge(), "still on the ledge half a second on: %s" % [states])
+	# The control: a new press lets go, and does not switch crouching off.
+	await tap(&"crouch")
+	await step_physics(2)
+	assert_eq(state(), "Falling", "a new press drops: %s" % [states])
+	assert_true(input.crouch_held, "the press that let go left crouching as it was")
+	assert_no_engine_errors()
+
+
 func test_back_and_jump_drops_away_from_the_wall() -> void:
 	level.add_floor()
 	add_overhang()
