@@ -2,7 +2,8 @@
 class_name ParkourJumping
 extends ParkourAirState
 ## Jumping [3.2.5]: up at [member jump_strength], slowing under gravity; at the top
-## (vertical velocity below zero) → Falling.
+## (vertical velocity below zero), or when the head meets a ceiling ([method hit_ceiling]: the
+## rise stops there) → Falling.
 ##
 ## On enter, a jump in the direction the player already runs gets [member forward_boost]
 ## (when the input agrees with the velocity by at least [member forward_boost_threshold]).
@@ -61,5 +62,19 @@ func _component_physics_process(delta: float) -> void:
 				body.velocity_v, jump_strength, gravity, tap_height_share, risen
 			)
 	body.velocity_v += gravity * delta
-	if body.velocity_v < 0.0 or body.is_on_ceiling():
+	if hit_ceiling(body):
+		# The head stopped the rise: the fall starts now, not when gravity has used up v₀.
+		body.velocity_v = minf(body.velocity_v, 0.0)
+	if body.velocity_v < 0.0 or hit_ceiling(body):
 		queue_state_switch(ParkourFalling)
+
+
+## Whether the last slide of [param body] met a ceiling: a collision whose normal points down
+## more than [member CharacterBody3D.floor_max_angle] allows a floor to lean. The player moves
+## in floating mode, where [method CharacterBody3D.is_on_ceiling] is never set.
+static func hit_ceiling(body: CharacterBody3D) -> bool:
+	var limit := cos(body.floor_max_angle)
+	for i in body.get_slide_collision_count():
+		if body.get_slide_collision(i).get_normal().dot(body.up_direction) <= -limit:
+			return true
+	return false

@@ -114,3 +114,38 @@ func test_a_fall_casts_the_floor_rays_only_near_something() -> void:
 	assert_gt(near_frames, 0, "near the floor the nine rays are cast")
 	assert_almost_eq(player.global_position.y, 0.0, 0.05, "and the landing is found")
 	assert_no_engine_errors()
+
+
+## Jumps from the floor, [param clearance] metres under a ceiling (none when 0), and returns how
+## many frames the player stayed in Jumping and the highest its feet went.
+func _jump_under(clearance: float) -> Vector2:
+	level.add_floor()
+	if clearance > 0.0:
+		level.add_ceiling(clearance, Vector3.ZERO, Vector2(4, 4))
+	await spawn(Vector3.ZERO)
+	await tap(&"jump")
+	var jumping := 0
+	var highest := 0.0
+	for _i in 60:
+		if state() == "Jumping":
+			jumping += 1
+		highest = maxf(highest, player.global_position.y)
+		await step_physics(1)
+	return Vector2(jumping, highest)
+
+
+func test_a_jump_under_a_low_ceiling_falls_when_the_head_meets_it() -> void:
+	# 2 m of room: the 1.8 m body rises 0.2 m, then its head is against the ceiling.
+	var jump := await _jump_under(2.0)
+	assert_lt(jump.x, 6.0, "falls within a few frames of the head meeting it")
+	assert_almost_eq(jump.y, 0.2, 0.02, "the feet rose until the head met the ceiling")
+	assert_true(went_through(["Jumping", "Falling", "LandingContact"]), "lands: %s" % [states])
+	assert_no_engine_errors()
+
+
+func test_the_same_jump_in_the_open_rises_for_its_whole_arc() -> void:
+	# The control: without the ceiling the rise lasts until v₀ is spent (4.5 m/s: ~27 frames).
+	var jump := await _jump_under(0.0)
+	assert_gt(jump.x, 20.0, "rises for its whole arc")
+	assert_gt(jump.y, 0.9, "about a metre up")
+	assert_no_engine_errors()
