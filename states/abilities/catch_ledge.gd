@@ -6,7 +6,7 @@ extends UltraAbility
 ## WallJumping and moving or pushing towards a wall, finds its top edge within the hands' reach
 ## and switches to CatchingLedge.
 ##
-## Five checks, each a recorded cast the debug drawing and the replay colour green or red:
+## Four checks, each a recorded cast the debug drawing and the replay colour green or red:
 ## [br]1. [code]ledge/wall/<i>[/code]: a column of forward rays at chest-to-head height; the
 ## highest that hits a near-vertical face (normal within [member max_wall_angle] of horizontal)
 ## is the wall. A face leaning more is refused and its ray marked failed.
@@ -17,10 +17,10 @@ extends UltraAbility
 ## [member max_reach] and at least [member min_above_feet] above the feet; while Jumping (when
 ## the Vault competes) also at least [member min_reach] above the feet or above the ground the
 ## jump left: lower tops are the Vault's.
-## [br]3. [code]ledge/hang_floor[/code]: a ray down at the hang; a floor there less than
+## [br]3. [code]ledge/hands_room[/code]: a sphere just above the edge must be free.
+## [br]4. [code]ledge/hang_floor[/code]: a ray down at the hang; a floor there less than
 ## [member min_reach] below the top (a low wall met falling) refuses the catch, a lower one is
 ## where the feet stand.
-## [br]4. [code]ledge/hands_room[/code]: a sphere just above the edge must be free.
 ## [br]A ledge let go of by a drop or a wall jump is not caught again within
 ## [member ParkourLedgeData.no_catch_window].
 
@@ -133,13 +133,23 @@ func find_ledge(player: UltraPlayer) -> bool:
 		var at := Transform3D(Basis.IDENTITY, center)
 		if player.try_shape_cast(at, hands_room_shape, false, "ledge/hands_room").hit:
 			return false
-	ledge_data.set_hands(grips[0].point, grips[1].point, normal)
-	ledge_data.hang_floor = -INF
-	var hang_floor := floor_under_hang(player, ledge_data)
-	if not is_high_enough(ledge_data.top_height, hang_floor, hang_floor, min_reach):
+	var top := maxf(grips[0].point.y, grips[1].point.y)
+	var hang := ParkourLedgeData.hang_position_for(
+		(grips[0].point + grips[1].point) * 0.5,
+		normal,
+		top,
+		ledge_data.grip_inset,
+		ledge_data.wall_distance,
+		ledge_data.hang_depth
+	)
+	var floor_record := floor_under_hang(player, hang, top)
+	var hang_floor := floor_record.point.y if floor_record.hit else -INF
+	if not is_high_enough(top, hang_floor, hang_floor, min_reach):
 		# A low wall on the ground in front of the body (met falling, not jumping): its top is
-		# the Vault's and a landing's, not a ledge to hang from.
+		# the Vault's and a landing's, not a ledge to hang from. The ledge data is untouched.
+		floor_record.hit_intended = not floor_record.hit
 		return false
+	ledge_data.set_hands(grips[0].point, grips[1].point, normal)
 	ledge_data.hang_floor = hang_floor
 	ledge_data.wall_point = wall.point
 	ledge_data.collider = wall.collider
@@ -195,18 +205,18 @@ func find_wall(player: UltraPlayer) -> UltraCastRecord:
 	return null
 
 
-## The floor under the hang of [param data] (global y), when one is higher than the feet would
-## hang (a wall standing on the ground: the feet stand on it); −INF for none. One ray down at
-## the hang from just below the top, recorded as [code]ledge/hang_floor[/code]. A floor less
-## than [member min_reach] below the top refuses the catch (in [method find_ledge]): the wall is
-## low enough to vault, whatever state the body is in.
-func floor_under_hang(player: UltraPlayer, data: ParkourLedgeData) -> float:
-	var hang := data.hang_position()
-	var from := Vector3(hang.x, data.top_height - HANG_FLOOR_RAY_DROP, hang.z)
-	var record := player.ray_cast(
-		from, hang + Vector3.DOWN * 0.05, false, false, "ledge/hang_floor"
-	)
-	return record.point.y if record.hit else -INF
+## The floor under the hang at [param hang] (global, the body's origin hanging from a top at
+## [param top_y]): one ray down from just below the top to just below the hang, recorded as
+## [code]ledge/hang_floor[/code]. A floor it hits is where the feet stand when it is higher than
+## they would hang (a wall standing on the ground); one less than [member min_reach] below the
+## top refuses the catch ([method find_ledge]: the wall is low enough to vault, whatever state the
+## body is in), and only then is the ray marked failed.
+func floor_under_hang(player: UltraPlayer, hang: Vector3, top_y: float) -> UltraCastRecord:
+	var from := Vector3(hang.x, top_y - HANG_FLOOR_RAY_DROP, hang.z)
+	var record := player.ray_cast(from, hang + Vector3.DOWN * 0.05, false, true, "ledge/hang_floor")
+	# A hit or a miss is no failure by itself (the feet stand on it, or hang free).
+	record.hit_intended = record.hit
+	return record
 
 
 ## Whether a surface with [param normal] is a wall: its normal within [param max_angle] of

@@ -224,6 +224,7 @@ func _fall_at_a_box(top: float, run_up: int) -> float:
 	level.add_floor()
 	level.add_box(Vector3(2, top, 1.5), Vector3(0, top * 0.5, -4.75))
 	await spawn(Vector3.ZERO)
+	watch_casts()
 	hold(&"move_forward")
 	await step_physics(run_up)
 	await tap(&"jump")
@@ -241,6 +242,10 @@ func test_a_low_box_met_falling_is_not_hung_from_through_the_floor() -> void:
 	var lowest := await _fall_at_a_box(1.0, 18)
 	assert_true(went_through(["Jumping", "Falling"]), "meets it falling: %s" % [states])
 	assert_false(states.has("CatchingLedge"), "not caught: %s" % [states])
+	var refused := failed_casts("ledge/hang_floor")
+	assert_gt(refused.size(), 0, "refused by the floor under the hang")
+	if not refused.is_empty():
+		assert_almost_eq(refused[0].point.y, 0.0, 0.01, "the floor it found, 1 m below the top")
 	assert_gt(lowest, -0.02, "never below the floor")
 	assert_bones_finite()
 	assert_no_engine_errors()
@@ -250,6 +255,8 @@ func test_a_ledge_met_falling_the_same_way_is_caught() -> void:
 	# The control: the same run-up and jump at a 1.6 m wall is a catch from Falling.
 	var lowest := await _fall_at_a_box(1.6, 18)
 	assert_true(went_through(["Falling", "CatchingLedge"]), "caught falling: %s" % [states])
+	assert_gt(casts_of("ledge/hang_floor").size(), 0, "the floor under the hang was looked for")
+	assert_eq(failed_casts("ledge/hang_floor").size(), 0, "a floor 1.6 m down refuses nothing")
 	assert_almost_eq(player.global_position.y, 1.6, 0.02, "climbed up on it")
 	assert_gt(lowest, -0.02, "never below the floor")
 	assert_no_engine_errors()
