@@ -252,3 +252,22 @@ func test_the_template_setting_chooses_the_player_copied() -> void:
 		["Nothing was written:", "  The template res://tests/no_template.tscn is not a scene."]
 	)
 	assert_false(FileAccess.file_exists(output))
+	# A valid template of the user's: the player written is a copy of it, not of the project's.
+	var template := (load(PLAYER) as PackedScene).instantiate()
+	template.set_meta(&"from_users_template", true)
+	var packed := PackedScene.new()
+	packed.pack(template)
+	template.free()
+	var template_path := FOLDER.path_join("users_player.tscn")
+	assert_eq(ResourceSaver.save(packed, template_path), OK)
+	ProjectSettings.set_setting(PlayerMakerMenu.TEMPLATE_SETTING, template_path)
+	menu.make_from_path(SECOND_CHARACTER, output)
+	assert_eq(menu.last_result.error, "", "made from the user's template")
+	var written := (
+		(load(output) as PackedScene).instantiate() if FileAccess.file_exists(output) else null
+	)
+	assert_not_null(written, "written")
+	if written != null:
+		assert_true(written.has_meta(&"from_users_template"), "a copy of the user's template")
+		written.free()
+	assert_no_engine_errors()

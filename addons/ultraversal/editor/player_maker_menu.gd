@@ -330,38 +330,11 @@ static func describe(
 		for choice in guess.choices:
 			lines.append("  %s" % _sentence(choice))
 	if made.error.is_empty():
-		lines.append_array(_describe_measures(measure(source_path, guess)))
+		lines.append_array(_describe_measures(made.proportions))
+		if made.fit != null and made.fit.is_valid():
+			var fit_lines := made.fit.describe()
+			lines.append("  %s" % fit_lines[fit_lines.size() - 1])
 	return lines
-
-
-## The rest-pose measures of the character at [param source_path] with the bones of
-## [param guess] ([UltraRigProportions.measure]); [code]null[/code] when it cannot be read.
-static func measure(source_path: String, guess: UltraBoneGuesser.Result) -> UltraRigProportions:
-	var scene := load(source_path) as PackedScene if ResourceLoader.exists(source_path) else null
-	var character := scene.instantiate() if scene != null else null
-	if character == null:
-		return null
-	var skeleton := _first_skeleton(character)
-	var rig: UltraRigProportions = (
-		null
-		if skeleton == null
-		else UltraRigProportions.measure(
-			skeleton,
-			_bone(guess, &"Head"),
-			_bone(guess, &"LeftUpperLeg"),
-			_bone(guess, &"LeftLowerLeg"),
-			_bone(guess, &"LeftFoot"),
-			_bone(guess, &"LeftUpperArm"),
-			_bone(guess, &"LeftLowerArm"),
-			_bone(guess, &"LeftHand")
-		)
-	)
-	character.free()
-	return rig
-
-
-static func _bone(guess: UltraBoneGuesser.Result, profile_name: StringName) -> StringName:
-	return guess.bones.get(profile_name, profile_name)
 
 
 static func _describe_measures(rig: UltraRigProportions) -> PackedStringArray:
