@@ -238,6 +238,9 @@ func test_the_mannequin_player_is_fitted_as_identity_and_changes_nothing() -> vo
 	assert_true(
 		standing.collider_set == load(STANDING_COLLIDERS), "the shared collider set, not a copy"
 	)
+	# The control: a 1.5 m rig's player in the same level is fitted.
+	var small := await _fitted_vault(1.5)
+	assert_lt(small.x, plain_vault.check_height - 0.1, "a 1.5 m rig's vault height is fitted")
 	assert_no_engine_errors()
 
 
@@ -336,6 +339,24 @@ func test_a_10_m_rig_is_reported_and_not_fitted() -> void:
 	assert_false(player.body_fit.is_valid(), "invalid")
 	assert_eq(vault.check_height, tuned, "nothing fitted")
 	assert_true(player.global_position.is_finite(), "the player still runs")
+	# The control: the same player on a 1.5 m rig has its vault height fitted.
+	var small := await _fitted_vault(1.5)
+	assert_almost_eq(small.x, tuned * small.y / UltraBodyFit.REFERENCE_HEIGHT, 0.005, "fitted")
+	assert_lt(small.x, tuned - 0.1, "lower than the mannequin's")
+
+
+## The vault's check height of a player on a rig [param height] metres tall once it is ready
+## (x), and the height the rig measured (y).
+func _fitted_vault(height: float) -> Vector2:
+	var rig := RigBuilder.humanoid_skeleton(
+		RigBuilder.Rest.T, true, 1.0, RigBuilder.size_for(height)
+	)
+	var fitted := RigBuilder.player_with(rig)
+	fitted.position = Vector3(5.0, 0.0, 0.0)
+	level.add_child(fitted)
+	await step_physics(2)
+	var vault := fitted.get_node("Abilities/Vault") as ParkourVault
+	return Vector2(vault.check_height, fitted.body_fit.proportions.height)
 
 
 func test_the_fit_describes_the_rig_and_the_factors() -> void:
