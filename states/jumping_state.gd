@@ -62,10 +62,11 @@ func _component_physics_process(delta: float) -> void:
 				body.velocity_v, jump_strength, gravity, tap_height_share, risen
 			)
 	body.velocity_v += gravity * delta
-	if hit_ceiling(body):
+	var blocked := hit_ceiling(body)
+	if blocked:
 		# The head stopped the rise: the fall starts now, not when gravity has used up v₀.
 		body.velocity_v = minf(body.velocity_v, 0.0)
-	if body.velocity_v < 0.0 or hit_ceiling(body):
+	if body.velocity_v < 0.0 or blocked:
 		queue_state_switch(ParkourFalling)
 
 

@@ -147,7 +147,7 @@ func find_ledge(player: UltraPlayer) -> bool:
 	if not is_high_enough(top, hang_floor, hang_floor, min_reach):
 		# A low wall on the ground in front of the body (met falling, not jumping): its top is
 		# the Vault's and a landing's, not a ledge to hang from. The ledge data is untouched.
-		floor_record.hit_intended = not floor_record.hit
+		floor_record.hit_intended = false
 		return false
 	ledge_data.set_hands(grips[0].point, grips[1].point, normal)
 	ledge_data.hang_floor = hang_floor
